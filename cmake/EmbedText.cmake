@@ -1,0 +1,23 @@
+# cmake -DINPUT=file -DOUTPUT=file.cpp -P EmbedText.cmake
+# Writes builtin_spec_text() returning the file's bytes, as a raw string in chunks (some
+# compilers limit the length of one literal).
+file(READ "${INPUT}" content HEX)
+string(LENGTH "${content}" n)
+set(body "")
+math(EXPR last "${n} - 2")
+set(line "")
+set(count 0)
+if(n GREATER 0)
+  foreach(i RANGE 0 ${last} 2)
+    string(SUBSTRING "${content}" ${i} 2 byte)
+    string(APPEND line "'\\x${byte}',")
+    math(EXPR count "${count} + 1")
+    if(count EQUAL 24)
+      string(APPEND body "${line}\n")
+      set(line "")
+      set(count 0)
+    endif()
+  endforeach()
+endif()
+string(APPEND body "${line}")
+file(WRITE "${OUTPUT}" "// Generated from ${INPUT}; do not edit.\n#include <string>\nnamespace rotorforge::spec {\nnamespace { const char kText[] = {\n${body}\n'\\0'}; }\nconst std::string& builtin_spec_text() { static const std::string s(kText, sizeof kText - 1); return s; }\n}  // namespace rotorforge::spec\n")

@@ -1,0 +1,83 @@
+#include "design/cli/common_options.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
+#include "design/spec/key_table.hpp"
+
+namespace rotorforge::cli {
+
+namespace {
+
+// Reads gain `name` (table path controller.<name>) of `n` entries into out.
+void read_gain(const nlohmann::json& block, const std::string& name, double* out, int n, const std::string& file) {
+  const spec::KeyInfo* k = spec::find_key("controller." + name);
+  const nlohmann::json* v = &block;
+  std::string rest = name;
+  for (std::size_t dot; (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) {
+    const std::string head = rest.substr(0, dot);
+    if (!v->contains(head) || !(*v)[head].is_object()) return;  // absent: keep the spec's value
+    v = &(*v)[head];
+  }
+  if (!v->contains(rest)) return;
+  const nlohmann::json& g = (*v)[rest];
+  const std::string field = "controller." + name;
+  auto check = [&](const nlohmann::json& e) {
+    if (!e.is_number()) throw InputError(file, 0, field, "expected a number");
+    const double x = e.get<double>();
+    if (!std::isfinite(x) || (k && ((k->min_exclusive ? !(x > k->min) : !(x >= k->min)) || x > k->max)))
+      throw InputError(file, 0, field, "value outside the gain's bounds");
+    return x;
+  };
+  if (n == 1) {
+    out[0] = check(g);
+    return;
+  }
+  if (!g.is_array() || static_cast<int>(g.size()) != n)
+    throw InputError(file, 0, field, "expected a list of " + std::to_string(n) + " numbers");
+  for (int i = 0; i < n; ++i) out[i] = check(g[i]);
+}
+
+}  // namespace
+
+void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::string& file) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(file, 0, "(syntax)", std::string("malformed JSON: ") + e.what());
+  }
+  if (!j.is_object() || !j.contains("controller") || !j["controller"].is_object())
+    throw InputError(file, 0, "controller", "a gains file needs a `controller` block");
+  const nlohmann::json& c = j["controller"];
+  ControllerGains<double>& g = s.controller.gains;
+  read_gain(c, "c", g.c, 3, file);
+  read_gain(c, "k", g.k, 3, file);
+  read_gain(c, "rho", g.rho, 6, file);
+  read_gain(c, "k_bs", g.k_bs, 3, file);
+  read_gain(c, "boundary_layer", &g.boundary_layer, 1, file);
+  read_gain(c, "command_filter.frequency", &g.filter_frequency, 1, file);
+}
+
+spec::Spec load_spec_with_gains(const std::string& spec_file, const std::string& gains_file) {
+  spec::Spec s = spec::load_spec(spec_file);
+  if (!gains_file.empty()) apply_gains_json(s, read_text_file(gains_file, "--gains"), gains_file);
+  return s;
+}
+
+model::PlantModel parse_plant(const std::string& name) {
+  if (name == "design") return model::PlantModel::kDesign;
+  if (name == "rigid_body") return model::PlantModel::kRigidBody;
+  throw InputError("", 0, "--plant", "unknown plant `" + name + "`; expected design or rigid_body");
+}
+
+sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,
+                                        const runs::RunOptions& ro, const std::string& observer_law) {
+  if (!observer_law.empty() && observer_law != "adaptive" && observer_law != "fast")
+    throw InputError("", 0, "--observer-law", "expected adaptive or fast, got `" + observer_law + "`");
+  return runs::run_scenario(s, sc, ro);
+}
+
+}  // namespace rotorforge::cli

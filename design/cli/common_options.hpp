@@ -1,0 +1,25 @@
+// Pieces several commands share: loading a spec with a gains.json on top, parsing the
+// --plant option, and running a scenario with the observer when the scenario has a fault.
+#pragma once
+
+#include <string>
+
+#include "design/runs/run_scenario.hpp"
+#include "design/spec/spec.hpp"
+
+namespace rotorforge::cli {
+
+// Loads SPEC (or the built-in spec when empty), then, when gains_file is not empty, replaces
+// the controller gains by the `controller:` block of that gains.json (InputError naming the
+// field when a gain is missing, of the wrong size or outside the table's bounds).
+spec::Spec load_spec_with_gains(const std::string& spec_file, const std::string& gains_file);
+void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::string& file);
+
+model::PlantModel parse_plant(const std::string& name);
+
+// Runs a scenario; scenarios with a thrust fault fly with the fault observer of the spec's
+// observer block (law overridable by observer_law, "" = the spec's).
+sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,
+                                        const runs::RunOptions& ro, const std::string& observer_law);
+
+}  // namespace rotorforge::cli

@@ -1,0 +1,56 @@
+// rotorforge <command> [SPEC] [options]: the CLI contract of ARCHITECTURE.md.
+// Exit codes: 0 success; 1 the problem has no acceptable answer; 2 bad input or usage.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "design/cli/commands.hpp"
+#include "design/common/errors.hpp"
+#include "design/common/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace rotorforge;
+  CLI::App app{"rotorforge: design, tune and generate robust backstepping sliding-mode quadrotor "
+               "controllers (Chen et al., IEEE TIE 2016)"};
+  app.set_version_flag("--version", std::string("rotorforge ") + kVersion);
+  app.require_subcommand(1);
+  cli::GlobalOptions g;
+  app.add_flag("-q,--quiet", g.quiet, "Print no progress lines");
+  cli::register_simulate(app, g);
+  cli::register_compare(app, g);
+  cli::register_spec(app, g);
+#ifdef ROTORFORGE_HAVE_LMI_COMMAND
+  cli::register_lmi(app, g);
+#endif
+#ifdef ROTORFORGE_HAVE_TUNE_COMMAND
+  cli::register_tune(app, g);
+#endif
+#ifdef ROTORFORGE_HAVE_GENERATE_COMMAND
+  cli::register_generate(app, g);
+#endif
+#ifdef ROTORFORGE_HAVE_DESIGN_COMMAND
+  cli::register_design(app, g);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rotorforge: " << e.what() << "\n(run `rotorforge --help` or `rotorforge <command> --help`)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "rotorforge: error: " << e.what() << "\n";
+    return 2;
+  } catch (const NoSolution& e) {
+    std::cerr << "rotorforge: no acceptable answer: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "rotorforge: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

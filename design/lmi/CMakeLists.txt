@@ -1,0 +1,16 @@
+# rotorforge_lmi: the LMI layer (rotorforge::lmi, CSDP backend) and the observer design of
+# Section IV, Theorem 4.1, on top of it (rotorforge::observer).
+add_library(rotorforge_lmi
+  affine_expr.cpp
+  problem.cpp
+  standard_form.cpp
+  solver_status.cpp
+  csdp_backend.cpp
+  solve.cpp
+)
+target_include_directories(rotorforge_lmi PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorforge_lmi
+  PUBLIC Eigen3::Eigen rotorforge_runtime
+  PRIVATE CSDP::CSDP)
+target_compile_options(rotorforge_lmi PRIVATE ${ROTORFORGE_WARNINGS})
+add_library(rotorforge::lmi ALIAS rotorforge_lmi)

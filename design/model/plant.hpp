@@ -1,0 +1,54 @@
+// The simulated quadrotor: the design model of eq. (9) (ERRATA items 1-5) or the exact
+// rigid-body model that keeps (2b) and (4), selectable. The plant is driven by squared
+// rotor speeds, as a real vehicle is: it turns them into thrust and torques with its OWN
+// parameters and divides by its own mass and inertia, so a perturbed plant sees
+// (J_nominal / J_plant) * U of a controller designed on the nominal vehicle.
+#pragma once
+
+#include <array>
+
+#include "runtime/mixer.hpp"
+#include "runtime/types.hpp"
+#include "runtime/vehicle.hpp"
+
+namespace rotorforge::model {
+
+using State = std::array<double, kStateSize>;
+
+enum class PlantModel { kDesign, kRigidBody };
+
+const char* to_string(PlantModel m) noexcept;
+
+// What acts on the plant during one integration step (held constant over the step).
+struct PlantInput {
+  double rotor_speed_squared[4] = {0, 0, 0, 0};  // Omega_i^2 [rad^2/s^2]
+  // Additive accelerations on the six second-order channels, in the state's order:
+  // phi, theta, psi [rad/s^2], x, y, z [m/s^2] (scenario III noise, ERRATA defaults).
+  double acceleration_disturbance[6] = {0, 0, 0, 0, 0, 0};
+  double thrust_fault = 0.0;  // actuator fault added to U4 [m/s^2] (Section IV, eq. 59)
+};
+
+class Plant {
+ public:
+  Plant(const VehicleParams<double>& params, PlantModel model) noexcept;
+
+  // dx/dt at state x under input in.
+  void derivative(const State& x, const PlantInput& in, State& dx) const noexcept;
+
+  // The inputs U1..U4 (eq. 10 corrected) that rotor speeds produce on THIS plant.
+  void inputs_from_rotors(const double (&w)[4], double (&u)[4]) const noexcept { mixer_.to_inputs(w, u); }
+
+  const VehicleParams<double>& params() const noexcept { return params_; }
+  PlantModel model() const noexcept { return model_; }
+
+ private:
+  void design_derivative(const State& x, const double (&u)[4], double varpi, State& dx) const noexcept;
+  void rigid_body_derivative(const State& x, const double (&u)[4], double varpi, State& dx) const noexcept;
+
+  VehicleParams<double> params_;
+  ModelCoefficients<double> coeff_;
+  Mixer<double> mixer_;
+  PlantModel model_;
+};
+
+}  // namespace rotorforge::model

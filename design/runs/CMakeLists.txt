@@ -1,0 +1,3 @@
+add_library(rotorforge_runs STATIC run_scenario.cpp)
+target_link_libraries(rotorforge_runs PUBLIC rotorforge_spec rotorforge_sim)
+target_compile_options(rotorforge_runs PRIVATE ${ROTORFORGE_WARNINGS})

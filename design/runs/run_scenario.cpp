@@ -1,0 +1,75 @@
+#include "design/runs/run_scenario.hpp"
+
+#include "design/common/errors.hpp"
+#include "design/spec/key_table.hpp"
+
+namespace rotorforge::runs {
+
+const char* to_string(ControllerKind k) noexcept {
+  switch (k) {
+    case ControllerKind::kBsmc: return "bsmc";
+    case ControllerKind::kBackstepping: return "backstepping";
+    case ControllerKind::kOpenLoop: return "openloop";
+  }
+  return "?";
+}
+
+ControllerKind parse_controller_kind(const std::string& name, const std::string& field) {
+  if (name == "bsmc") return ControllerKind::kBsmc;
+  if (name == "backstepping") return ControllerKind::kBackstepping;
+  if (name == "openloop") return ControllerKind::kOpenLoop;
+  std::string msg = "unknown controller `" + name + "`; expected bsmc, backstepping or openloop";
+  const std::string s = spec::suggest(name, {"bsmc", "backstepping", "openloop"});
+  if (!s.empty()) msg += " (did you mean `" + s + "`?)";
+  throw InputError("", 0, field, msg);
+}
+
+sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptions& opt) {
+  sim::SimulationOptions o;
+  o.step = spec.simulation.step;
+  o.control_period = spec.controller.sample_period;
+  o.plant = opt.plant;
+  o.window = spec.simulation.window;
+  o.divergence_bound = spec.simulation.divergence_bound;
+  o.trace_period = opt.record_trace ? std::max(spec.simulation.trace_period, o.control_period) : 0.0;
+  o.controller_name = to_string(opt.controller);
+  return o;
+}
+
+sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& scenario,
+                                   const RunOptions& opt) {
+  return run_scenario(spec, spec.controller.gains, scenario, opt);
+}
+
+sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains<double>& gains,
+                                   const sim::Scenario& scenario, const RunOptions& opt) {
+  const sim::SimulationOptions so = simulation_options(spec, opt);
+  if (opt.controller == ControllerKind::kOpenLoop) {
+    if (!opt.inputs || opt.inputs->empty())
+      throw InputError("", 0, "--inputs", "the openloop controller needs --inputs U.csv");
+    sim::InputReplay replay(*opt.inputs, spec.vehicle, so.control_period);
+    return sim::simulate(scenario, spec.vehicle, replay, so);
+  }
+  const AttitudeLaw law =
+      opt.controller == ControllerKind::kBsmc ? AttitudeLaw::kSlidingMode : AttitudeLaw::kBackstepping;
+  ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
+  cfg.gains = gains;
+  Controller<double> ctrl(cfg);
+  return sim::simulate(scenario, spec.vehicle, ctrl, so);
+}
+
+const sim::Scenario& scenario_by_name(const spec::Spec& spec, const std::string& name) {
+  if (const sim::Scenario* s = sim::find_scenario(spec.scenarios, name)) return *s;
+  std::vector<std::string> names;
+  std::string list;
+  for (const auto& s : spec.scenarios) {
+    names.push_back(s.name);
+    list += (list.empty() ? "" : ", ") + s.name;
+  }
+  std::string msg = "unknown scenario `" + name + "`";
+  const std::string s = spec::suggest(name, names);
+  if (!s.empty()) msg += "; did you mean `" + s + "`?";
+  throw InputError(spec.file, 0, "--scenario", msg + " Known: " + list);
+}
+
+}  // namespace rotorforge::runs

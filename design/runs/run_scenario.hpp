@@ -1,0 +1,39 @@
+// Flying one scenario of a spec with one of the controllers: the glue between the spec,
+// the runtime controller (the one source of the control laws) and the simulator.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "design/sim/input_replay.hpp"
+#include "design/sim/simulator.hpp"
+#include "design/spec/spec.hpp"
+
+namespace rotorforge::runs {
+
+enum class ControllerKind { kBsmc, kBackstepping, kOpenLoop };
+
+const char* to_string(ControllerKind k) noexcept;
+// Throws InputError(field) for an unknown name.
+ControllerKind parse_controller_kind(const std::string& name, const std::string& field);
+
+struct RunOptions {
+  ControllerKind controller = ControllerKind::kBsmc;
+  model::PlantModel plant = model::PlantModel::kDesign;
+  bool record_trace = true;
+  const std::vector<sim::InputSample>* inputs = nullptr;  // for kOpenLoop
+};
+
+sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptions& opt);
+
+// Runs the scenario. The controller is configured from spec.controller (its gains).
+sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& scenario,
+                                   const RunOptions& opt);
+// The same with explicit gains (the tuner's candidates).
+sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains<double>& gains,
+                                   const sim::Scenario& scenario, const RunOptions& opt);
+
+// Looks a scenario up by name; InputError naming --scenario with the known names otherwise.
+const sim::Scenario& scenario_by_name(const spec::Spec& spec, const std::string& name);
+
+}  // namespace rotorforge::runs

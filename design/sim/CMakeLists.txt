@@ -1,0 +1,4 @@
+add_library(rotorforge_sim STATIC reference.cpp noise.cpp fault.cpp scenario.cpp metrics.cpp
+            trace.cpp simulator.cpp input_replay.cpp metrics_json.cpp)
+target_link_libraries(rotorforge_sim PUBLIC rotorforge_model rotorforge_common nlohmann_json::nlohmann_json)
+target_compile_options(rotorforge_sim PRIVATE ${ROTORFORGE_WARNINGS})

@@ -1,0 +1,80 @@
+// What a run tells about a controller: tracking errors over a window (default [5, 20] s),
+// chattering (total variation of each U), physical realizability (saturation_fraction),
+// divergence (when, why, in what state), and fault-estimation errors when an observer runs.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "design/model/plant.hpp"
+#include "runtime/types.hpp"
+
+namespace rotorforge::sim {
+
+struct Divergence {
+  bool diverged = false;
+  double time = 0.0;
+  std::string reason;
+  model::State state{};
+};
+
+struct Metrics {
+  std::string scenario;
+  std::string controller;
+  std::string plant;
+  std::array<double, 2> window = {5.0, 20.0};
+  double rms_position_error = 0.0;
+  double max_position_error = 0.0;
+  double rms_yaw_error = 0.0;
+  double final_position_error = 0.0;
+  double integral_squared_error = 0.0;  // int (|e_p|^2 + e_psi^2) dt over the window
+  double itae = 0.0;                     // int t (|e_p| + |e_psi|) dt over the window
+  std::array<double, 4> total_variation = {0, 0, 0, 0};  // sum |U_k - U_{k-1}| in the window
+  double saturation_fraction = 0.0;      // control steps whose requested Omega^2 left [0, Omega_max^2]
+  double clamp_fraction = 0.0;           // control steps with the desired attitude clamped
+  double max_tilt = 0.0;                 // max over the run of max(|phi|, |theta|) [rad]
+  double max_rotor_speed = 0.0;          // [rad/s], of the commanded (clipped) speeds
+  long control_steps = 0;
+  Divergence divergence;
+  // Fault estimation (present when has_fault_estimate).
+  bool has_fault_estimate = false;
+  double fault_rms_error = 0.0;  // of f - f_hat over t >= fault_error_from
+  double fault_max_error = 0.0;
+  double fault_error_from = 10.0;
+  std::vector<double> fault_settling_times;  // per fault step; NaN when it never settles
+  double rms_altitude_error = 0.0;           // over the window, for take-off comparisons
+};
+
+// Accumulates Metrics at the control instants of a run.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(std::array<double, 2> window, std::vector<double> fault_step_times);
+  void on_control_step(double t, double dt, const model::State& x, const Reference<double>& r,
+                       const Command<double>& c);
+  void on_fault_sample(double t, double f, double f_hat);
+  // Closes the run: the final state and reference give final_position_error.
+  void finish(Metrics& m, const model::State& x, const Reference<double>& r) const;
+
+ private:
+  std::array<double, 2> window_;
+  double sum_sq_pos_ = 0, sum_sq_yaw_ = 0, sum_sq_alt_ = 0, max_pos_ = 0, ise_ = 0, itae_ = 0;
+  long window_samples_ = 0, steps_ = 0, saturated_ = 0, clamped_ = 0;
+  std::array<double, 4> tv_ = {0, 0, 0, 0};
+  std::array<double, 4> last_u_ = {0, 0, 0, 0};
+  bool have_last_u_ = false;
+  double max_tilt_ = 0, max_w2_ = 0;
+  // fault
+  std::vector<double> step_times_;
+  std::vector<double> step_sizes_;
+  std::vector<double> last_outside_;  // last time |f - f_hat| was outside the band, per step
+  double fault_sum_sq_ = 0, fault_max_ = 0, fault_from_ = 10.0, prev_f_ = 0, last_fault_t_ = 0;
+  long fault_samples_ = 0;
+  bool have_fault_ = false;
+};
+
+double position_error(const model::State& x, const Reference<double>& r) noexcept;
+double wrap_angle(double a) noexcept;
+
+}  // namespace rotorforge::sim

@@ -1,0 +1,41 @@
+// A scenario: what the vehicle is asked to fly and what the world does to it. The
+// controller always believes the nominal vehicle; the plant is the nominal vehicle scaled
+// by the perturbations here (Section V.A scenarios I-III).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "design/model/plant.hpp"
+#include "design/sim/fault.hpp"
+#include "design/sim/noise.hpp"
+#include "design/sim/reference.hpp"
+
+namespace rotorforge::sim {
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  double duration = 20.0;                  // [s]
+  model::State initial_state{};            // eq. (8) order
+  ReferenceSpec reference;
+  std::array<double, 3> inertia_scale = {1, 1, 1};  // plant J / nominal J
+  double mass_scale = 1.0;
+  double drag_scale = 1.0;                 // rotational and translational drag
+  NoiseSpec noise;
+  FaultSpec fault;                         // on the thrust channel
+  bool control_filter = false;             // the paper's 8/(s+8) on U1..U3 (Fig. 5(b))
+  bool fault_compensation = false;         // subtract the observer's estimate in U4
+
+  // The plant's own parameters.
+  VehicleParams<double> plant_params(const VehicleParams<double>& nominal) const noexcept;
+};
+
+// The built-in scenarios, by name: paper-I, paper-I-offset, paper-II, paper-II-filtered,
+// paper-III, climb-step-fault, climb-sine-fault.
+const std::vector<Scenario>& builtin_scenarios();
+// nullptr when no scenario has that name.
+const Scenario* find_scenario(const std::vector<Scenario>& list, const std::string& name) noexcept;
+
+}  // namespace rotorforge::sim

@@ -1,0 +1,125 @@
+// The closed-loop simulator: fixed-step RK4 of the plant (default step 1 ms), the
+// controller called at its own sample period with the command held in between (zero-order
+// hold), deterministic for a given seed. Templated on the controller so the hot loop has
+// no virtual call; any type with
+//     Command<double> update(const double (&x)[12], const Reference<double>& r)
+// flies: the runtime Controller, a generated header's Controller, or an input replay.
+// A controller that also has `double fault_estimate() const` (its observer's estimate of
+// the thrust fault, computed from what it measures) gets `f, f_hat` trace columns and the
+// fault-estimation metrics.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "design/model/plant.hpp"
+#include "design/sim/metrics.hpp"
+#include "design/sim/scenario.hpp"
+#include "design/sim/trace.hpp"
+
+namespace rotorforge::sim {
+
+struct SimulationOptions {
+  double step = 1e-3;            // RK4 step [s]
+  double control_period = 1e-3;  // controller sample period [s], a multiple of step
+  model::PlantModel plant = model::PlantModel::kDesign;
+  std::array<double, 2> window = {5.0, 20.0};
+  double divergence_bound = 50.0;  // position error [m] beyond which the run diverged
+  double trace_period = 0.01;      // [s]; 0 records no trace
+  std::string controller_name;
+};
+
+struct SimulationResult {
+  Metrics metrics;
+  Trace trace;
+};
+
+// One RK4 step of the plant with the input held (the ZOH of the simulator).
+void rk4_step(const model::Plant& plant, const model::PlantInput& in, double h, model::State& x) noexcept;
+
+// Returns a non-empty reason when x is no longer a flight: a non-finite state, a position
+// error beyond the bound, or roll/pitch at the singular +-pi/2 of (2b) and (42).
+std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound);
+
+namespace detail {
+template <class C, class = void>
+struct has_fault_estimate : std::false_type {};
+template <class C>
+struct has_fault_estimate<C, std::void_t<decltype(std::declval<const C&>().fault_estimate())>>
+    : std::true_type {};
+}  // namespace detail
+
+template <class Ctrl>
+SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nominal, Ctrl& ctrl,
+                          const SimulationOptions& opt) {
+  constexpr bool kFault = detail::has_fault_estimate<Ctrl>::value;
+  const model::Plant plant(sc.plant_params(nominal), opt.plant);
+  BandLimitedNoise noise(sc.noise);
+  MetricsAccumulator acc(opt.window, sc.fault.step_times());
+
+  const long steps = std::lround(sc.duration / opt.step);
+  const long per_control = std::max(1L, std::lround(opt.control_period / opt.step));
+  const long per_trace = opt.trace_period > 0 ? std::max(1L, std::lround(opt.trace_period / opt.step)) : 0;
+
+  SimulationResult res{Metrics{}, Trace(kFault ? std::vector<std::string>{"f", "f_hat"}
+                                               : std::vector<std::string>{})};
+  if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
+  res.metrics.scenario = sc.name;
+  res.metrics.controller = opt.controller_name;
+  res.metrics.plant = model::to_string(opt.plant);
+
+  model::State x = sc.initial_state;
+  model::PlantInput in;
+  Command<double> cmd{};
+  Reference<double> ref{};
+  double row[32];
+  const double control_dt = per_control * opt.step;
+
+  for (long k = 0;; ++k) {
+    const double t = k * opt.step;
+    const double f = sc.fault.value(t);
+    if (k % per_control == 0) {
+      ref = evaluate(sc.reference, t);
+      double xa[kStateSize];
+      for (int i = 0; i < kStateSize; ++i) xa[i] = x[i];
+      cmd = ctrl.update(xa, ref);
+      for (int i = 0; i < 4; ++i) in.rotor_speed_squared[i] = cmd.rotor_speed_squared[i];
+      acc.on_control_step(t, control_dt, x, ref, cmd);
+      if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
+    }
+    if (per_trace && k % per_trace == 0) {
+      int n = 0;
+      row[n++] = t;
+      for (double v : x) row[n++] = v;
+      row[n++] = ref.position[0];
+      row[n++] = ref.position[1];
+      row[n++] = ref.position[2];
+      row[n++] = ref.yaw;
+      for (double u : cmd.u) row[n++] = u;
+      if constexpr (kFault) {
+        row[n++] = f;
+        row[n++] = ctrl.fault_estimate();
+      }
+      res.trace.append(row);
+    }
+    if (k >= steps) break;
+    noise.sample(t, in.acceleration_disturbance);
+    in.thrust_fault = f;
+    rk4_step(plant, in, opt.step, x);
+    // Divergence is detected at the step it happens, with the time and the state.
+    if (std::string why = divergence_reason(x, ref, opt.divergence_bound); !why.empty()) {
+      Divergence& d = res.metrics.divergence;
+      d.diverged = true;
+      d.time = t + opt.step;
+      d.reason = std::move(why);
+      d.state = x;
+      break;
+    }
+  }
+  acc.finish(res.metrics, x, ref);
+  return res;
+}
+
+}  // namespace rotorforge::sim

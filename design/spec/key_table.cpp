@@ -1,0 +1,280 @@
+#include "design/spec/key_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rotorforge::spec {
+
+namespace {
+
+using T = KeyType;
+KeyInfo base(std::string path, KeyType type, std::string def) {
+  KeyInfo k;
+  k.path = std::move(path);
+  k.type = type;
+  k.default_yaml = std::move(def);
+  return k;
+}
+
+KeyInfo num(std::string path, std::string def, double lo, double hi, bool lo_excl, std::string unit,
+            std::string meaning) {
+  KeyInfo k = base(std::move(path), T::kNumber, std::move(def));
+  k.min = lo; k.max = hi; k.min_exclusive = lo_excl; k.unit = std::move(unit); k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo integer(std::string path, std::string def, double lo, double hi, std::string meaning) {
+  KeyInfo k = base(std::move(path), T::kInteger, std::move(def));
+  k.min = lo; k.max = hi; k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo list(std::string path, std::string def, int size, double lo, double hi, bool lo_excl,
+             std::string unit, std::string meaning) {
+  KeyInfo k = base(std::move(path), T::kNumberList, std::move(def));
+  k.size = size; k.min = lo; k.max = hi; k.min_exclusive = lo_excl; k.unit = std::move(unit);
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo str(std::string path, std::string def, std::string choices, std::string meaning) {
+  KeyInfo k = base(std::move(path), T::kString, std::move(def));
+  k.choices = std::move(choices); k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo boolean(std::string path, std::string def, std::string meaning) {
+  KeyInfo k = base(std::move(path), T::kBool, std::move(def));
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo block(std::string path, std::string meaning, T type = T::kBlock) {
+  KeyInfo k = base(std::move(path), type, "");
+  k.meaning = std::move(meaning);
+  return k;
+}
+KeyInfo gain(KeyInfo k, double tmin, double tmax) {
+  k.tunable = true; k.tune_min = tmin; k.tune_max = tmax;
+  return k;
+}
+
+std::vector<KeyInfo> make_table() {
+  std::vector<KeyInfo> t;
+  // vehicle: Table 1 case 1, and ERRATA's defaults for the values the paper leaves out.
+  t.push_back(block("vehicle", "The nominal vehicle the controller is designed for (Table 1, case 1)"));
+  t.push_back(num("vehicle.mass", "2.0", 0, 1e4, true, "kg", "m"));
+  t.push_back(num("vehicle.arm_length", "0.2", 0, 100, true, "m", "l, rotor to centre of mass"));
+  t.push_back(num("vehicle.thrust_coefficient", "2.98e-6", 0, 1, true, "N s^2/rad^2", "kappa, lift per squared rotor speed"));
+  t.push_back(num("vehicle.drag_torque_coefficient", "1.14e-7", 0, 1, true, "N m s^2/rad^2", "tau, yaw torque per squared rotor speed"));
+  t.push_back(list("vehicle.inertia", "[1.25, 1.25, 2.5]", 3, 0, 1e4, true, "kg m^2", "Jx, Jy, Jz"));
+  t.push_back(num("vehicle.rotor_inertia", "3.357e-5", 0, 1e2, false, "kg m^2", "J_r of one rotor (ERRATA default)"));
+  t.push_back(list("vehicle.rotational_drag", "[0.012, 0.012, 0.012]", 3, 0, 1e3, false, "N m s/rad", "d_phi, d_theta, d_psi"));
+  t.push_back(list("vehicle.translational_drag", "[0.01, 0.01, 0.01]", 3, 0, 1e3, false, "N s/m", "d_x, d_y, d_z (ERRATA default)"));
+  t.push_back(num("vehicle.gravity", "9.81", 0, 100, true, "m/s^2", "g"));
+
+  t.push_back(block("plant", "The simulated plant"));
+  t.push_back(str("plant.model", "design", "design|rigid_body", "design: eq. (9) corrected; rigid_body: keeps (2b) and (4) exactly"));
+
+  t.push_back(block("simulation", "Integration and metric settings"));
+  t.push_back(num("simulation.duration", "20.0", 0, 1e5, true, "s", "Length of a run when the scenario does not set one"));
+  t.push_back(num("simulation.step", "0.001", 0, 1, true, "s", "RK4 step"));
+  t.push_back(list("simulation.initial_state", "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]", 12, -1e6, 1e6, false, "SI",
+                   "Initial state of scenarios that do not set one, order of eq. (8)"));
+  t.push_back(list("simulation.window", "[5.0, 20.0]", 2, 0, 1e5, false, "s", "Time window of the error metrics"));
+  t.push_back(num("simulation.divergence_bound", "50.0", 0, 1e6, true, "m", "Position error beyond which a run has diverged"));
+  t.push_back(num("simulation.trace_period", "0.01", 0, 10, false, "s", "Sample period of trace.csv (0: every control step)"));
+  t.push_back(integer("simulation.seed", "1", 0, 4294967295.0, "Seed of the noise of every scenario that does not set one"));
+
+  // controller: the gains of Section III with their metadata (also the tuner's bounds).
+  t.push_back(block("controller", "Gains and settings of the backstepping sliding mode controller (Section III)"));
+  t.push_back(gain(list("controller.c", "[6.0, 6.0, 6.0]", 3, 0, 1e4, true, "1/s",
+                        "c1..c3, slopes of the attitude sliding surfaces s_i = de_i + c_i e_i (12), (17)"), 0.5, 40));
+  t.push_back(gain(list("controller.k", "[0.5, 0.5, 0.5]", 3, 0, 1e4, false, "rad/s^2",
+                        "k1..k3, switching gains of (14), (17), (43)"), 0.01, 20));
+  t.push_back(gain(list("controller.rho", "[2.0, 4.0, 2.0, 4.0, 2.0, 4.0]", 6, 0, 1e4, true, "1/s",
+                        "rho1..rho6, backstepping gains of the position loop (20)-(40)"), 0.2, 30));
+  t.push_back(gain(list("controller.k_bs", "[6.0, 6.0, 6.0]", 3, 0, 1e4, true, "1/s",
+                        "Attitude gains of the standard backstepping controller (no switching term)"), 0.5, 40));
+  t.push_back(str("controller.switching", "saturation", "sign|saturation|tanh",
+                  "Switching function of the SMC: sign (as printed), sat(s/Phi) or tanh(s/Phi)"));
+  t.push_back(gain(num("controller.boundary_layer", "0.05", 0, 1e3, true, "rad/s", "Phi, boundary-layer width of sat and tanh"), 0.002, 2));
+  t.push_back(block("controller.command_filter", "Second-order filter giving the desired angles' derivatives"));
+  t.push_back(gain(num("controller.command_filter.frequency", "40.0", 0, 1e5, true, "rad/s", "Natural frequency omega_n"), 5, 200));
+  t.push_back(num("controller.command_filter.damping", "1.0", 0, 100, true, "", "Damping ratio zeta"));
+  t.push_back(block("controller.control_filter", "First-order filter on U1..U3 (the paper's 8/(s+8), Fig. 5(b))"));
+  t.push_back(boolean("controller.control_filter.enabled", "false", "Filter U1..U3 in every scenario (scenarios may also turn it on)"));
+  t.push_back(num("controller.control_filter.bandwidth", "8.0", 0, 1e5, true, "rad/s", "Pole of the filter"));
+  t.push_back(num("controller.sample_period", "0.001", 0, 1, true, "s", "Controller sample period (a multiple of simulation.step)"));
+  t.push_back(num("controller.max_rotor_speed", "0", 0, 1e6, false, "rad/s", "Rotor speed limit Omega_max (0: none, as in the paper)"));
+  t.push_back(num("controller.max_tilt", "1.2", 0, 1.57, true, "rad", "Limit on the desired roll and pitch"));
+  t.push_back(num("controller.min_vertical_acceleration", "0.981", 0, 1e3, true, "m/s^2", "Lower bound on v6 in the attitude extraction (ERRATA 11)"));
+
+  // scenarios: user-defined runs, added to (or replacing) the built-in ones.
+  t.push_back(block("scenarios", "Additional scenarios, each a map of the keys below", T::kList));
+  t.push_back(str("scenarios[].name", "", "", "Name used with --scenario (required)"));
+  t.push_back(str("scenarios[].base", "", "", "Built-in scenario to start from (its values are the defaults)"));
+  t.push_back(str("scenarios[].description", "", "", "One line shown in reports"));
+  t.push_back(num("scenarios[].duration", "20.0", 0, 1e5, true, "s", "Length of the run"));
+  t.push_back(list("scenarios[].initial_state", "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]", 12, -1e6, 1e6, false, "SI", "Initial state, order of eq. (8)"));
+  t.push_back(block("scenarios[].reference", "What to track"));
+  t.push_back(str("scenarios[].reference.type", "paper_helix", "paper_helix|hover|climb", "paper_helix: {cos t, sin t, 0.5 t, sin 0.5 t}; hover: hold point; climb: smooth climb to point"));
+  t.push_back(list("scenarios[].reference.point", "[0, 0, 0]", 3, -1e6, 1e6, false, "m", "Hover or climb target"));
+  t.push_back(num("scenarios[].reference.yaw", "0", -10, 10, false, "rad", "Yaw to hold"));
+  t.push_back(num("scenarios[].reference.climb_rate", "0.5", 0, 100, true, "m/s", "Peak climb speed"));
+  t.push_back(list("scenarios[].inertia_scale", "[1, 1, 1]", 3, 0, 100, true, "", "Plant inertia / nominal inertia, per axis"));
+  t.push_back(num("scenarios[].mass_scale", "1", 0, 100, true, "", "Plant mass / nominal mass"));
+  t.push_back(num("scenarios[].drag_scale", "1", 0, 100, false, "", "Plant drag / nominal drag"));
+  t.push_back(block("scenarios[].noise", "Band-limited white noise on acceleration channels"));
+  t.push_back(boolean("scenarios[].noise.enabled", "false", "Add the noise"));
+  t.push_back(num("scenarios[].noise.power", "0.005", 0, 1e6, false, "", "Noise power (variance = power / sample_time)"));
+  t.push_back(num("scenarios[].noise.sample_time", "0.01", 0, 100, true, "s", "Hold time of each sample"));
+  t.push_back(num("scenarios[].noise.clip", "0.3", 0, 1e6, false, "rad/s^2 or m/s^2", "Clip amplitude"));
+  {
+    KeyInfo k = base("scenarios[].noise.channels", T::kStringList, "[phi, theta, psi, x, y, z]");
+    k.choices = "phi|theta|psi|x|y|z";
+    k.meaning = "Acceleration channels of (9) the noise enters";
+    t.push_back(k);
+  }
+  t.push_back(integer("scenarios[].noise.seed", "1", 0, 4294967295.0, "Seed of the noise"));
+  t.push_back(block("scenarios[].fault", "Actuator fault added to the thrust channel U4"));
+  t.push_back(str("scenarios[].fault.type", "none", "none|steps|sine", "steps: levels from times on; sine: amplitude sin(frequency t)"));
+  t.push_back(list("scenarios[].fault.times", "[0]", 0, 0, 1e5, false, "s", "Start times of the levels (ascending)"));
+  t.push_back(list("scenarios[].fault.levels", "[0]", 0, -1e3, 1e3, false, "m/s^2", "Fault levels"));
+  t.push_back(num("scenarios[].fault.amplitude", "0", -1e3, 1e3, false, "m/s^2", "Sine amplitude"));
+  t.push_back(num("scenarios[].fault.frequency", "1", 0, 1e4, false, "rad/s", "Sine frequency"));
+  t.push_back(boolean("scenarios[].control_filter", "false", "Filter U1..U3 with the control filter"));
+  t.push_back(boolean("scenarios[].fault_compensation", "false", "Subtract the observer's fault estimate in U4"));
+
+  // tuning (the tuner reads these).
+  t.push_back(block("tuning", "Gain auto-tuning by simulated tracking cost"));
+  t.push_back(str("tuning.global_algorithm", "crs2", "crs2|isres|mlsl|direct|none", "NLopt global stage"));
+  t.push_back(str("tuning.local_algorithm", "bobyqa", "bobyqa|sbplx|none", "NLopt local polish"));
+  t.push_back(integer("tuning.budget", "240", 1, 1e7, "Evaluations of the cost (each simulates every scenario)"));
+  t.push_back(num("tuning.global_fraction", "0.6", 0, 1, false, "", "Share of the budget given to the global stage"));
+  t.push_back(integer("tuning.seed", "1", 0, 4294967295.0, "Seed of the global stage and of the Monte Carlo draws"));
+  t.push_back(integer("tuning.threads", "0", 0, 1024, "Threads (0: one per core)"));
+  {
+    KeyInfo k = base("tuning.scenarios", T::kStringList, "[paper-I, paper-II, paper-III]");
+    k.meaning = "Scenarios of the cost";
+    t.push_back(k);
+  }
+  t.push_back(integer("tuning.monte_carlo", "2", 0, 10000, "Seeded draws of plant perturbations added to the scenarios"));
+  {
+    KeyInfo k = base("tuning.parameters", T::kStringList, "[c, k, rho, boundary_layer]");
+    k.choices = "c|k|rho|k_bs|boundary_layer|command_filter.frequency";
+    k.meaning = "Gains searched";
+    t.push_back(k);
+  }
+  t.push_back(str("tuning.aggregate", "mean", "mean|worst|mean+worst", "How scenario costs combine"));
+  t.push_back(str("tuning.cost", "ise", "ise|itae", "Tracking term: int(|e_p|^2 + e_psi^2) dt or ITAE"));
+  t.push_back(num("tuning.chattering_weight", "1e-4", 0, 1e6, false, "", "lambda, weight of the total variation of U"));
+  t.push_back(num("tuning.saturation_weight", "0", 0, 1e6, false, "", "Weight of the saturation fraction"));
+  t.push_back(num("tuning.tilt_limit", "0.8", 0, 1.57, true, "rad", "Attitude beyond which a penalty applies"));
+  t.push_back(num("tuning.divergence_penalty", "1e4", 0, 1e12, false, "", "Cost of a diverged run"));
+  t.push_back(block("tuning.bounds", "Override the table's tuning bounds, [min, max] per gain"));
+  for (const char* g : {"c", "k", "rho", "k_bs", "boundary_layer", "command_filter.frequency"})
+    t.push_back(list(std::string("tuning.bounds.") + g, "", 2, 0, 1e6, true, "as the gain", std::string("Bounds of ") + g));
+  t.push_back(boolean("tuning.ipopt", "true", "Refine NLopt's answer with Ipopt under the peak constraints"));
+  t.push_back(integer("tuning.ipopt_iterations", "8", 0, 10000, "Ipopt iteration limit"));
+  t.push_back(num("tuning.peak_tilt_limit", "0.8", 0, 1.57, true, "rad", "Ipopt constraint on the peak tilt"));
+  t.push_back(num("tuning.peak_rotor_speed_limit", "0", 0, 1e6, false, "rad/s", "Ipopt constraint on the peak rotor speed (0: none)"));
+
+  t.push_back(block("codegen", "The generated header"));
+  t.push_back(str("codegen.namespace", "rotorforge_generated", "", "C++ namespace (an identifier, not a keyword)"));
+  t.push_back(str("codegen.scalar", "double", "double|float", "Scalar type of the header"));
+  t.push_back(str("codegen.header", "", "", "File name of the header (default <namespace>.hpp)"));
+
+  t.push_back(block("observer", "Fault-estimation observer (Section IV); its keys are listed in the observer table", T::kOpaque));
+  return t;
+}
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+const char* type_name(const KeyInfo& k) {
+  switch (k.type) {
+    case T::kNumber: return "number";
+    case T::kInteger: return "integer";
+    case T::kBool: return "bool";
+    case T::kString: return k.choices.empty() ? "string" : "choice";
+    case T::kNumberList: return "list of numbers";
+    case T::kStringList: return "list of names";
+    case T::kBlock: return "block";
+    case T::kList: return "list of blocks";
+    case T::kOpaque: return "block";
+  }
+  return "?";
+}
+
+std::string bounds_text(const KeyInfo& k) {
+  if (k.type != T::kNumber && k.type != T::kInteger && k.type != T::kNumberList) {
+    std::string c = k.choices;  // a bare | would split the Markdown table cell
+    for (std::size_t p = c.find('|'); p != std::string::npos; p = c.find('|', p)) c.replace(p, 1, ", ");
+    return c;
+  }
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s%g, %g]", k.min_exclusive ? "(" : "[", k.min, k.max);
+  return buf;
+}
+
+}  // namespace
+
+const std::vector<KeyInfo>& key_table() {
+  static const std::vector<KeyInfo> table = make_table();
+  return table;
+}
+
+const KeyInfo* find_key(const std::string& path) {
+  for (const KeyInfo& k : key_table())
+    if (k.path == path) return &k;
+  return nullptr;
+}
+
+std::vector<std::string> child_keys(const std::string& block_path) {
+  std::vector<std::string> out;
+  const std::string prefix = block_path.empty() ? "" : block_path + ".";
+  for (const KeyInfo& k : key_table()) {
+    if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = k.path.substr(prefix.size());
+    if (rest.empty() || rest.find('.') != std::string::npos || rest.find('[') != std::string::npos) continue;
+    out.push_back(rest);
+  }
+  return out;
+}
+
+std::string suggest(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_d = 1 << 30;
+  for (const std::string& c : candidates) {
+    const int d = edit_distance(word, c);
+    if (d < best_d) { best_d = d; best = c; }
+  }
+  // Close enough to be a typo: at most a third of the word, and at least one edit allowed.
+  const int limit = std::max(2, static_cast<int>(word.size()) / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+std::string reference_markdown() {
+  std::string out =
+      "# Spec reference\n\n"
+      "Every key `rotorforge` accepts in a spec (YAML). A missing key takes its default; an unknown\n"
+      "key, a wrong type or a value outside its bounds is an error naming the key and its line\n"
+      "(exit 2). This page is written by `rotorforge spec --reference` from the table the loader\n"
+      "uses; a test checks that the two agree. The observer block's keys are in `docs/observer.md`.\n\n"
+      "| key | type | default | bounds / choices | unit | meaning | tuning range |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const KeyInfo& k : key_table()) {
+    char tune[64] = "";
+    if (k.tunable) std::snprintf(tune, sizeof tune, "[%g, %g]", k.tune_min, k.tune_max);
+    out += "| `" + k.path + "` | " + type_name(k) + " | " + (k.default_yaml.empty() ? "" : "`" + k.default_yaml + "`") +
+           " | " + bounds_text(k) + " | " + k.unit + " | " + k.meaning + " | " + tune + " |\n";
+  }
+  return out;
+}
+
+}  // namespace rotorforge::spec

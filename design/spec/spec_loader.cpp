@@ -1,0 +1,387 @@
+// Loading a spec: parse the YAML, check every key against the key table (unknown keys get
+// a "did you mean"), check every value's type and bounds, then build the typed Spec with
+// the table's defaults for what is missing. Errors name the file, the line and the key.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "design/common/errors.hpp"
+#include "design/spec/key_table.hpp"
+#include "design/spec/spec.hpp"
+
+namespace rotorforge::spec {
+
+namespace {
+
+int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+class Loader {
+ public:
+  Loader(const YAML::Node& root, std::string file) : root_(root), file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& path, const std::string& what) const {
+    throw InputError(file_, line_of(n), path, what);
+  }
+
+  // --- validation -------------------------------------------------------------------------
+  void validate_map(const YAML::Node& map, const std::string& block) const {
+    if (!map.IsMap()) fail(map, block.empty() ? "(top level)" : block, "expected a block of keys");
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      const std::string table_path = block.empty() ? key : block + "." + key;
+      const KeyInfo* info = find_key(table_path);
+      if (!info) {
+        std::string msg = "unknown key `" + key + "`";
+        const std::string s = suggest(key, child_keys(block));
+        if (!s.empty()) msg += "; did you mean `" + s + "`?";
+        fail(kv.first, display(table_path), msg);
+      }
+      validate_value(kv.second, *info);
+    }
+  }
+
+  void validate_value(const YAML::Node& v, const KeyInfo& k) const {
+    const std::string path = display(k.path);
+    switch (k.type) {
+      case KeyType::kBlock:
+        validate_map(v, k.path);
+        break;
+      case KeyType::kOpaque:
+        if (!v.IsMap()) fail(v, path, "expected a block of keys");
+        break;
+      case KeyType::kList:
+        if (!v.IsSequence()) fail(v, path, "expected a list of blocks (`- name: ...`)");
+        for (const auto& item : v) {
+          validate_map(item, k.path + "[]");
+          if (!item["name"]) fail(item, path + "[].name", "every scenario needs a `name`");
+        }
+        break;
+      case KeyType::kNumber:
+      case KeyType::kInteger:
+        check_number(v, k, path);
+        break;
+      case KeyType::kBool:
+        if (!v.IsScalar()) fail(v, path, "expected true or false");
+        try {
+          (void)v.as<bool>();
+        } catch (const YAML::Exception&) {
+          fail(v, path, "expected true or false, got `" + v.Scalar() + "`");
+        }
+        break;
+      case KeyType::kString:
+        if (!v.IsScalar()) fail(v, path, "expected a name");
+        check_choice(v, k, path);
+        break;
+      case KeyType::kNumberList:
+        if (!v.IsSequence()) fail(v, path, "expected a list of numbers like [1, 2, 3]");
+        if (k.size > 0 && static_cast<int>(v.size()) != k.size)
+          fail(v, path, "expected " + std::to_string(k.size) + " numbers, got " + std::to_string(v.size()));
+        for (const auto& e : v) check_number(e, k, path);
+        break;
+      case KeyType::kStringList:
+        if (!v.IsSequence()) fail(v, path, "expected a list of names like [a, b]");
+        for (const auto& e : v) {
+          if (!e.IsScalar()) fail(e, path, "expected a name");
+          check_choice(e, k, path);
+        }
+        break;
+    }
+  }
+
+  void check_choice(const YAML::Node& v, const KeyInfo& k, const std::string& path) const {
+    if (k.choices.empty()) return;
+    std::vector<std::string> options;
+    std::stringstream ss(k.choices);
+    for (std::string o; std::getline(ss, o, '|');) options.push_back(o);
+    for (const auto& o : options)
+      if (o == v.Scalar()) return;
+    std::string msg = "`" + v.Scalar() + "` is not one of " + k.choices;
+    const std::string s = suggest(v.Scalar(), options);
+    if (!s.empty()) msg += "; did you mean `" + s + "`?";
+    fail(v, path, msg);
+  }
+
+  void check_number(const YAML::Node& v, const KeyInfo& k, const std::string& path) const {
+    if (!v.IsScalar()) fail(v, path, "expected a number");
+    double x;
+    try {
+      x = v.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(v, path, "expected a number, got `" + v.Scalar() + "`");
+    }
+    if (!std::isfinite(x)) fail(v, path, "expected a finite number, got `" + v.Scalar() + "`");
+    if (k.type == KeyType::kInteger && x != std::floor(x)) fail(v, path, "expected a whole number, got `" + v.Scalar() + "`");
+    const bool below = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
+    if (below || x > k.max) {
+      std::ostringstream os;
+      os << "value " << v.Scalar() << " is outside " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
+      if (!k.unit.empty()) os << " " << k.unit;
+      if (k.min == 0 && k.min_exclusive) os << " (must be positive)";
+      fail(v, path, os.str());
+    }
+  }
+
+  // "scenarios[].noise.power" -> "scenarios[i].noise.power" is resolved by the caller;
+  // the table path reads well enough in messages.
+  static std::string display(const std::string& p) { return p; }
+
+  // --- typed access with the table's defaults -----------------------------------------------
+  YAML::Node lookup(const YAML::Node& base, const std::string& rel) const {
+    YAML::Node n = YAML::Clone(base);
+    std::stringstream ss(rel);
+    for (std::string part; std::getline(ss, part, '.');) {
+      if (!n || !n.IsMap()) return YAML::Node();
+      n = n[part];
+    }
+    return n;
+  }
+  YAML::Node value_or_default(const YAML::Node& base, const std::string& table_path, const std::string& rel) const {
+    YAML::Node n = lookup(base, rel);
+    if (n && !n.IsNull()) return n;
+    const KeyInfo* k = find_key(table_path);
+    return YAML::Load(k ? k->default_yaml : std::string());
+  }
+  double number(const std::string& path) const { return value_or_default(root_, path, path).as<double>(); }
+  std::string text(const std::string& path) const { return value_or_default(root_, path, path).as<std::string>(); }
+  bool flag(const std::string& path) const { return value_or_default(root_, path, path).as<bool>(); }
+  template <std::size_t N>
+  void numbers(const std::string& path, double (&out)[N]) const {
+    const YAML::Node n = value_or_default(root_, path, path);
+    for (std::size_t i = 0; i < N; ++i) out[i] = n[i].as<double>();
+  }
+  std::vector<std::string> names(const std::string& path) const {
+    std::vector<std::string> out;
+    for (const auto& e : value_or_default(root_, path, path)) out.push_back(e.as<std::string>());
+    return out;
+  }
+
+  const YAML::Node& root() const { return root_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node root_;
+  std::string file_;
+};
+
+void build_scenario(const Loader& L, const YAML::Node& item, const Spec& spec, sim::Scenario& s) {
+  const std::string P = "scenarios[].";
+  auto has = [&](const std::string& rel) { YAML::Node n = L.lookup(item, rel); return n && !n.IsNull(); };
+  auto num = [&](const std::string& rel) { return L.lookup(item, rel).as<double>(); };
+  s.name = item["name"].as<std::string>();
+  if (has("description")) s.description = item["description"].as<std::string>();
+  if (has("duration")) s.duration = num("duration");
+  if (has("initial_state"))
+    for (int i = 0; i < kStateSize; ++i) s.initial_state[i] = item["initial_state"][i].as<double>();
+  if (has("reference.type")) {
+    const YAML::Node n = L.lookup(item, "reference.type");
+    sim::parse_reference_kind(n.as<std::string>(), s.reference.kind);
+  }
+  if (has("reference.point"))
+    for (int i = 0; i < 3; ++i) s.reference.point[i] = L.lookup(item, "reference.point")[i].as<double>();
+  if (has("reference.yaw")) s.reference.yaw = num("reference.yaw");
+  if (has("reference.climb_rate")) s.reference.climb_rate = num("reference.climb_rate");
+  if (has("inertia_scale"))
+    for (int i = 0; i < 3; ++i) s.inertia_scale[i] = item["inertia_scale"][i].as<double>();
+  if (has("mass_scale")) s.mass_scale = num("mass_scale");
+  if (has("drag_scale")) s.drag_scale = num("drag_scale");
+  if (has("noise.enabled")) s.noise.enabled = L.lookup(item, "noise.enabled").as<bool>();
+  if (has("noise.power")) s.noise.power = num("noise.power");
+  if (has("noise.sample_time")) s.noise.sample_time = num("noise.sample_time");
+  if (has("noise.clip")) s.noise.clip = num("noise.clip");
+  if (has("noise.seed")) s.noise.seed = static_cast<std::uint64_t>(num("noise.seed"));
+  else if (!has("base")) s.noise.seed = spec.simulation.seed;
+  if (has("noise.channels")) {
+    static const char* kCh[6] = {"phi", "theta", "psi", "x", "y", "z"};
+    s.noise.channels = {false, false, false, false, false, false};
+    for (const auto& c : L.lookup(item, "noise.channels"))
+      for (int i = 0; i < 6; ++i)
+        if (c.as<std::string>() == kCh[i]) s.noise.channels[i] = true;
+  }
+  if (has("fault.type")) sim::parse_fault_kind(L.lookup(item, "fault.type").as<std::string>(), s.fault.kind);
+  if (has("fault.times")) s.fault.times = L.lookup(item, "fault.times").as<std::vector<double>>();
+  if (has("fault.levels")) s.fault.levels = L.lookup(item, "fault.levels").as<std::vector<double>>();
+  if (has("fault.amplitude")) s.fault.amplitude = num("fault.amplitude");
+  if (has("fault.frequency")) s.fault.frequency = num("fault.frequency");
+  if (has("control_filter")) s.control_filter = item["control_filter"].as<bool>();
+  if (has("fault_compensation")) s.fault_compensation = item["fault_compensation"].as<bool>();
+
+  // Consistency the table cannot express.
+  if (s.fault.kind == sim::FaultSpec::Kind::kSteps) {
+    if (s.fault.times.size() != s.fault.levels.size() || s.fault.times.empty())
+      L.fail(item["fault"], P + "fault.levels", "`times` and `levels` must have the same, non-zero length");
+    for (std::size_t i = 1; i < s.fault.times.size(); ++i)
+      if (!(s.fault.times[i] > s.fault.times[i - 1]))
+        L.fail(item["fault"], P + "fault.times", "times must increase strictly");
+  }
+  if (s.noise.enabled && s.noise.sample_time < spec.simulation.step)
+    L.fail(item, P + "noise.sample_time", "must be at least simulation.step");
+}
+
+}  // namespace
+
+ControllerConfig<double> Spec::controller_config(AttitudeLaw law, bool control_filter) const noexcept {
+  ControllerConfig<double> c{};
+  c.vehicle = vehicle;
+  c.gains = controller.gains;
+  c.switching = controller.switching;
+  c.law = law;
+  c.control_filter = control_filter || controller.control_filter;
+  c.sample_period = controller.sample_period;
+  c.max_rotor_speed = controller.max_rotor_speed > 0 ? controller.max_rotor_speed
+                                                     : std::numeric_limits<double>::infinity();
+  c.max_tilt = controller.max_tilt;
+  c.min_vertical_acceleration = controller.min_vertical_acceleration;
+  return c;
+}
+
+Spec load_spec_text(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file, e.mark.line + 1, "(syntax)", "malformed YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  Loader L(root, file);
+  L.validate_map(root, "");
+
+  Spec s;
+  s.file = file;
+  s.text = text;
+  VehicleParams<double>& v = s.vehicle;
+  v.mass = L.number("vehicle.mass");
+  v.arm_length = L.number("vehicle.arm_length");
+  v.thrust_coefficient = L.number("vehicle.thrust_coefficient");
+  v.drag_torque_coefficient = L.number("vehicle.drag_torque_coefficient");
+  L.numbers("vehicle.inertia", v.inertia);
+  v.rotor_inertia = L.number("vehicle.rotor_inertia");
+  L.numbers("vehicle.rotational_drag", v.rotational_drag);
+  L.numbers("vehicle.translational_drag", v.translational_drag);
+  v.gravity = L.number("vehicle.gravity");
+  s.plant = L.text("plant.model") == "rigid_body" ? model::PlantModel::kRigidBody : model::PlantModel::kDesign;
+
+  SimulationSettings& sim = s.simulation;
+  sim.duration = L.number("simulation.duration");
+  sim.step = L.number("simulation.step");
+  double init[12];
+  L.numbers("simulation.initial_state", init);
+  for (int i = 0; i < 12; ++i) sim.initial_state[i] = init[i];
+  double window[2];
+  L.numbers("simulation.window", window);
+  sim.window = {window[0], window[1]};
+  if (!(window[1] > window[0]))
+    L.fail(L.lookup(root, "simulation.window"), "simulation.window", "the window's end must be after its start");
+  sim.divergence_bound = L.number("simulation.divergence_bound");
+  sim.trace_period = L.number("simulation.trace_period");
+  sim.seed = static_cast<std::uint64_t>(L.number("simulation.seed"));
+
+  ControllerSettings& c = s.controller;
+  L.numbers("controller.c", c.gains.c);
+  L.numbers("controller.k", c.gains.k);
+  L.numbers("controller.rho", c.gains.rho);
+  L.numbers("controller.k_bs", c.gains.k_bs);
+  c.gains.boundary_layer = L.number("controller.boundary_layer");
+  c.gains.filter_frequency = L.number("controller.command_filter.frequency");
+  c.gains.filter_damping = L.number("controller.command_filter.damping");
+  c.gains.control_filter_bandwidth = L.number("controller.control_filter.bandwidth");
+  const std::string sw = L.text("controller.switching");
+  c.switching = sw == "sign" ? Switching::kSign : sw == "tanh" ? Switching::kTanh : Switching::kSaturation;
+  c.control_filter = L.flag("controller.control_filter.enabled");
+  c.sample_period = L.number("controller.sample_period");
+  c.max_rotor_speed = L.number("controller.max_rotor_speed");
+  c.max_tilt = L.number("controller.max_tilt");
+  c.min_vertical_acceleration = L.number("controller.min_vertical_acceleration");
+  {
+    const double ratio = c.sample_period / sim.step;
+    if (std::fabs(ratio - std::round(ratio)) > 1e-6 || std::round(ratio) < 1)
+      L.fail(L.lookup(root, "controller.sample_period"), "controller.sample_period",
+             "must be a whole multiple of simulation.step");
+  }
+
+  // Scenarios: the built-ins (with the spec's default initial state and seed), then the
+  // spec's own; a spec scenario with a built-in's name replaces it.
+  for (sim::Scenario b : sim::builtin_scenarios()) {
+    if (b.name == "paper-I" || b.name == "paper-II" || b.name == "paper-II-filtered" || b.name == "paper-III")
+      b.initial_state = sim.initial_state;
+    b.noise.seed = sim.seed;
+    s.scenarios.push_back(b);
+  }
+  if (const YAML::Node list = root["scenarios"]) {
+    for (const auto& item : list) {
+      sim::Scenario sc;
+      sc.duration = sim.duration;
+      sc.initial_state = sim.initial_state;
+      if (item["base"]) {
+        const sim::Scenario* base = sim::find_scenario(s.scenarios, item["base"].as<std::string>());
+        if (!base) L.fail(item["base"], "scenarios[].base", "no built-in scenario named `" + item["base"].as<std::string>() + "`");
+        sc = *base;
+      }
+      build_scenario(L, item, s, sc);
+      bool replaced = false;
+      for (auto& existing : s.scenarios)
+        if (existing.name == sc.name) { existing = sc; replaced = true; }
+      if (!replaced) s.scenarios.push_back(sc);
+    }
+  }
+
+  TuningSettings& t = s.tuning;
+  t.global_algorithm = L.text("tuning.global_algorithm");
+  t.local_algorithm = L.text("tuning.local_algorithm");
+  t.budget = static_cast<long>(L.number("tuning.budget"));
+  t.global_fraction = L.number("tuning.global_fraction");
+  t.seed = static_cast<std::uint64_t>(L.number("tuning.seed"));
+  t.threads = static_cast<int>(L.number("tuning.threads"));
+  t.scenarios = L.names("tuning.scenarios");
+  for (const std::string& n : t.scenarios)
+    if (!sim::find_scenario(s.scenarios, n))
+      L.fail(L.lookup(root, "tuning.scenarios"), "tuning.scenarios", "no scenario named `" + n + "`");
+  t.monte_carlo = static_cast<int>(L.number("tuning.monte_carlo"));
+  t.parameters = L.names("tuning.parameters");
+  t.aggregate = L.text("tuning.aggregate");
+  t.cost = L.text("tuning.cost");
+  t.chattering_weight = L.number("tuning.chattering_weight");
+  t.saturation_weight = L.number("tuning.saturation_weight");
+  t.tilt_limit = L.number("tuning.tilt_limit");
+  t.divergence_penalty = L.number("tuning.divergence_penalty");
+  for (const KeyInfo& k : key_table()) {
+    if (!k.tunable) continue;
+    const std::string name = k.path.substr(std::string("controller.").size());
+    std::array<double, 2> b = {k.tune_min, k.tune_max};
+    const YAML::Node o = L.lookup(root, "tuning.bounds." + name);
+    if (o && !o.IsNull()) {
+      b = {o[0].as<double>(), o[1].as<double>()};
+      if (!(b[0] < b[1])) L.fail(o, "tuning.bounds." + name, "inverted bounds: min must be below max");
+    }
+    t.bounds.emplace_back(name, b);
+  }
+  t.ipopt = L.flag("tuning.ipopt");
+  t.ipopt_iterations = static_cast<int>(L.number("tuning.ipopt_iterations"));
+  t.peak_tilt_limit = L.number("tuning.peak_tilt_limit");
+  t.peak_rotor_speed_limit = L.number("tuning.peak_rotor_speed_limit");
+  if (const YAML::Node tn = root["tuning"]) t.line = line_of(tn);
+
+  s.codegen.name_space = L.text("codegen.namespace");
+  s.codegen.scalar = L.text("codegen.scalar");
+  s.codegen.header = L.text("codegen.header");
+  if (s.codegen.header.empty()) s.codegen.header = s.codegen.name_space + ".hpp";
+
+  if (const YAML::Node o = root["observer"]) {
+    s.observer = o;
+    s.observer_line = line_of(o);
+  }
+  return s;
+}
+
+const char* const kBuiltinSpecName = "<built-in paper spec>";
+
+Spec load_spec(const std::string& path) {
+  if (path.empty()) return load_spec_text(builtin_spec_text(), kBuiltinSpecName);
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, 0, "SPEC", "cannot open the spec for reading");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  if (f.bad()) throw InputError(path, 0, "SPEC", "cannot read the spec");
+  return load_spec_text(ss.str(), path);
+}
+
+}  // namespace rotorforge::spec

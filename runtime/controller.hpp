@@ -1,0 +1,223 @@
+// The complete position/yaw tracking controller of Section III (Fig. 2), one sample at a
+// time:
+//   1. position loop, backstepping with sliding manifolds (20)-(40) -> v2, v4, v6
+//   2. desired roll, pitch and thrust U4 by the exact inverse of (41) (ERRATA item 11),
+//      clamped for v6 <= min and for the tilt limit
+//   3. command filters on phi_d and theta_d -> the angles and their first two derivatives;
+//      the yaw target is psi_r with its reference derivatives (ERRATA item 8)
+//   4. attitude law: sliding mode (43) or the standard backstepping law
+//   5. optional b/(s+b) filter on U1..U3 (Section V, Fig. 5(b))
+//   6. U4 minus the thrust-fault estimate, then the mixer (10) corrected -> Omega_i^2.
+// The gyroscopic speed varpi in the drift terms comes from the previous command's clipped
+// rotor speeds (ERRATA item 1); it is 0 after reset().
+//
+// Command::u holds the inputs the law asks for; when kStatusRotorSaturated is set, the inputs
+// the rotors deliver are Mixer::to_inputs(rotor_speed_squared) instead.
+//
+// Everything constant (a_i, filter and mixer coefficients, the safe command) is computed in
+// the constructor; update() does no allocation and makes no virtual call.
+#ifndef ROTORFORGE_RUNTIME_CONTROLLER_HPP
+#define ROTORFORGE_RUNTIME_CONTROLLER_HPP
+
+#include <cmath>
+#include <cstdint>
+
+#include "runtime/attitude_backstepping.hpp"
+#include "runtime/attitude_smc.hpp"
+#include "runtime/command_filter.hpp"
+#include "runtime/control_filter.hpp"
+#include "runtime/desired_attitude.hpp"
+#include "runtime/gains.hpp"
+#include "runtime/mixer.hpp"
+#include "runtime/position_backstepping.hpp"
+#include "runtime/switching.hpp"
+#include "runtime/types.hpp"
+#include "runtime/vehicle.hpp"
+
+namespace rotorforge {
+
+enum class AttitudeLaw { kSlidingMode, kBackstepping };
+
+template <class T>
+struct ControllerConfig {
+  VehicleParams<T> vehicle;
+  ControllerGains<T> gains;
+  Switching switching;
+  AttitudeLaw law;
+  bool control_filter;           // apply b/(s+b) to U1..U3
+  T sample_period;               // h [s]
+  T max_rotor_speed;             // [rad/s]; infinity = no upper limit
+  T max_tilt;                    // limit on |phi_d|, |theta_d| [rad]
+  T min_vertical_acceleration;   // lower limit on v6 [m/s^2], > 0
+};
+
+// What the last update() computed, for the simulator's metrics and for tests.
+template <class T>
+struct ControllerDiagnostics {
+  PositionLoop<T> position;            // z7, z9, z11; s_p1..s_p3; v2, v4, v6
+  DesiredAttitude<T> desired;          // phi_d, theta_d, psi_r, U4 before the filters
+  AttitudeTarget<T> target;            // filtered desired angles and derivatives
+  AttitudeErrors<T> attitude;          // eps_i, d(eps_i)/dt, s_i
+  T requested_rotor_speed_squared[4];  // before the rotor limits
+  bool rotor_saturated;
+  T gyro_speed;                        // varpi used in the drift terms
+};
+
+template <class T>
+class Controller {
+ public:
+  // |phi| or |theta| beyond pi/2 minus this margin [rad] sets kStatusSingularAttitude: the
+  // Euler-angle kinematics behind (5) and (9) are singular at +-pi/2.
+  static constexpr T kSingularAttitudeMargin = T(0.1);
+
+  explicit Controller(const ControllerConfig<T>& config) noexcept
+      : config_(config), model_(ModelCoefficients<T>::from(config.vehicle)),
+        mixer_(config.vehicle, config.max_rotor_speed) {
+    const ControllerGains<T>& g = config.gains;
+    position_.configure(model_, g.rho);
+    smc_.configure(model_, g.c, g.k, config.switching, g.boundary_layer);
+    backstepping_.configure(model_, g.c, g.k_bs);
+    roll_filter_.configure(g.filter_frequency, g.filter_damping, config.sample_period);
+    pitch_filter_.configure(g.filter_frequency, g.filter_damping, config.sample_period);
+    control_filter_.configure(g.control_filter_bandwidth, config.sample_period);
+    singular_limit_ = T(1.5707963267948966) - kSingularAttitudeMargin;
+
+    // The safe command: zero torque, hover thrust U4 = g.
+    safe_ = Command<T>{{T(0), T(0), T(0), model_.gravity}, {T(0), T(0), T(0), T(0)},
+                       kStatusNonFiniteInput};
+    T requested[4];
+    if (mixer_.to_rotor_speeds_squared(safe_.u, requested, safe_.rotor_speed_squared)) {
+      safe_.status |= kStatusRotorSaturated;
+    }
+    for (int i = 0; i < 4; ++i) safe_requested_[i] = requested[i];
+    reset();
+  }
+
+  // Back to the state after construction: filters empty, varpi = 0, no fault estimate.
+  void reset() noexcept {
+    reset_filters();
+    fault_estimate_ = T(0);
+    for (int i = 0; i < 4; ++i) last_rotor_speed_squared_[i] = T(0);
+    diagnostics_ = ControllerDiagnostics<T>{};
+  }
+
+  // f_hat [m/s^2], the estimated additive thrust fault of (59); subtracted from U4 before
+  // mixing (fault-tolerant take-off). A non-finite value is treated as non-finite input.
+  void set_thrust_fault_estimate(T f_hat) noexcept { fault_estimate_ = f_hat; }
+
+  Command<T> update(const T (&x)[12], const Reference<T>& r) noexcept {
+    if (!inputs_finite(x, r)) return fail_safe();
+
+    ControllerDiagnostics<T>& d = diagnostics_;
+    std::uint32_t status = kStatusOk;
+    d.gyro_speed = Mixer<T>::gyro_speed(last_rotor_speed_squared_);
+
+    d.position = position_.compute(x, r);
+    const T* v = d.position.virtual_control;
+    d.desired = desired_attitude(v[0], v[1], v[2], r.yaw, config_.max_tilt,
+                                 config_.min_vertical_acceleration);
+    if (d.desired.clamped) status |= kStatusAttitudeClamped;
+
+    const FilteredCommand<T> roll = roll_filter_.update(d.desired.roll);
+    const FilteredCommand<T> pitch = pitch_filter_.update(d.desired.pitch);
+    d.target = AttitudeTarget<T>{{roll.value, pitch.value, r.yaw},
+                                 {roll.rate, pitch.rate, r.yaw_rate},
+                                 {roll.acceleration, pitch.acceleration, r.yaw_acceleration}};
+
+    T torque[3];
+    d.attitude = config_.law == AttitudeLaw::kSlidingMode
+                     ? smc_.compute(x, d.gyro_speed, d.target, torque)
+                     : backstepping_.compute(x, d.gyro_speed, d.target, torque);
+    if (config_.control_filter) control_filter_.update(torque);
+
+    Command<T> cmd{{torque[0], torque[1], torque[2], d.desired.thrust - fault_estimate_},
+                   {T(0), T(0), T(0), T(0)},
+                   status};
+    d.rotor_saturated = mixer_.to_rotor_speeds_squared(cmd.u, d.requested_rotor_speed_squared,
+                                                       cmd.rotor_speed_squared);
+    if (d.rotor_saturated) cmd.status |= kStatusRotorSaturated;
+    if (std::fabs(x[kPhi]) > singular_limit_ || std::fabs(x[kTheta]) > singular_limit_) {
+      cmd.status |= kStatusSingularAttitude;
+    }
+    // Large finite inputs can still overflow on the way; never let that reach the rotors.
+    if (!command_finite(cmd, d.requested_rotor_speed_squared)) return fail_safe();
+
+    for (int i = 0; i < 4; ++i) last_rotor_speed_squared_[i] = cmd.rotor_speed_squared[i];
+    return cmd;
+  }
+
+  const ControllerDiagnostics<T>& diagnostics() const noexcept { return diagnostics_; }
+  // s_i of the last update (12), (17); i = 0, 1, 2 for roll, pitch, yaw.
+  T sliding_surface(int i) const noexcept { return diagnostics_.attitude.surface[i]; }
+  // V_s of (18) at the last update.
+  T attitude_lyapunov() const noexcept {
+    const T* s = diagnostics_.attitude.surface;
+    return T(0.5) * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  }
+  const ControllerConfig<T>& config() const noexcept { return config_; }
+  const ModelCoefficients<T>& model() const noexcept { return model_; }
+  const Mixer<T>& mixer() const noexcept { return mixer_; }
+
+ private:
+  void reset_filters() noexcept {
+    roll_filter_.reset();
+    pitch_filter_.reset();
+    control_filter_.reset();
+  }
+
+  bool inputs_finite(const T (&x)[12], const Reference<T>& r) const noexcept {
+    bool ok = std::isfinite(fault_estimate_);
+    for (int i = 0; i < kStateSize; ++i) ok = ok && std::isfinite(x[i]);
+    for (int j = 0; j < 3; ++j) {
+      ok = ok && std::isfinite(r.position[j]) && std::isfinite(r.velocity[j]) &&
+           std::isfinite(r.acceleration[j]);
+    }
+    return ok && std::isfinite(r.yaw) && std::isfinite(r.yaw_rate) &&
+           std::isfinite(r.yaw_acceleration);
+  }
+
+  static bool command_finite(const Command<T>& cmd, const T (&requested)[4]) noexcept {
+    bool ok = true;
+    for (int i = 0; i < 4; ++i) {
+      ok = ok && std::isfinite(cmd.u[i]) && std::isfinite(cmd.rotor_speed_squared[i]) &&
+           std::isfinite(requested[i]);
+    }
+    return ok;
+  }
+
+  // Safe hover command; the filters restart from the next finite sample.
+  Command<T> fail_safe() noexcept {
+    reset_filters();
+    diagnostics_ = ControllerDiagnostics<T>{};
+    for (int i = 0; i < 4; ++i) {
+      diagnostics_.requested_rotor_speed_squared[i] = safe_requested_[i];
+      last_rotor_speed_squared_[i] = safe_.rotor_speed_squared[i];
+    }
+    diagnostics_.rotor_saturated = (safe_.status & kStatusRotorSaturated) != 0u;
+    return safe_;
+  }
+
+  ControllerConfig<T> config_;
+  ModelCoefficients<T> model_;
+  Mixer<T> mixer_;
+  PositionBackstepping<T> position_;
+  AttitudeSmc<T> smc_;
+  AttitudeBackstepping<T> backstepping_;
+  CommandFilter<T> roll_filter_;
+  CommandFilter<T> pitch_filter_;
+  ControlFilter<T, 3> control_filter_;
+  T singular_limit_ = T(0);
+  Command<T> safe_{};
+  T safe_requested_[4] = {};
+  T fault_estimate_ = T(0);
+  T last_rotor_speed_squared_[4] = {};
+  ControllerDiagnostics<T> diagnostics_{};
+};
+
+// Out-of-class definition, needed in C++14 when the constant is odr-used.
+template <class T>
+constexpr T Controller<T>::kSingularAttitudeMargin;
+
+}  // namespace rotorforge
+
+#endif  // ROTORFORGE_RUNTIME_CONTROLLER_HPP

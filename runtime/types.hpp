@@ -1,0 +1,56 @@
+// Shared runtime types: the reference the controller tracks, the command it returns, and
+// the named status bits. State order is the paper's eq. (8):
+//   x = [phi, dphi, theta, dtheta, psi, dpsi, x, dx, y, dy, z, dz]   (SI, radians)
+// Inputs U = [U1, U2, U3, U4] of eq. (9)-(10), corrected per ERRATA items 6-7:
+//   U1..U3 = body torques / (Jx, Jy, Jz) [rad/s^2], U4 = total thrust / m [m/s^2].
+#ifndef ROTORFORGE_RUNTIME_TYPES_HPP
+#define ROTORFORGE_RUNTIME_TYPES_HPP
+
+#include <cstdint>
+
+namespace rotorforge {
+
+// Indices into the 12-state vector (eq. 8).
+enum StateIndex : int {
+  kPhi = 0, kDPhi = 1, kTheta = 2, kDTheta = 3, kPsi = 4, kDPsi = 5,
+  kX = 6, kDX = 7, kY = 8, kDY = 9, kZ = 10, kDZ = 11
+};
+constexpr int kStateSize = 12;
+constexpr int kInputSize = 4;
+constexpr int kRotorCount = 4;
+
+template <class T>
+struct Reference {
+  T position[3];      // x_r, y_r, z_r [m]
+  T velocity[3];      // their first derivatives [m/s]
+  T acceleration[3];  // their second derivatives [m/s^2]
+  T yaw;              // psi_r [rad]
+  T yaw_rate;         // [rad/s]
+  T yaw_acceleration; // [rad/s^2]
+};
+
+template <class T>
+struct Command {
+  T u[4];                       // U1..U4 as defined above
+  T rotor_speed_squared[4];     // Omega_i^2 [rad^2/s^2], after the rotor-speed limits
+  std::uint32_t status;         // StatusBit flags; 0 in normal flight
+};
+
+// Named status bits of Command::status.
+enum StatusBit : std::uint32_t {
+  kStatusOk = 0u,
+  // The requested Omega_i^2 fell outside [0, Omega_max^2] and was clipped by the mixer.
+  kStatusRotorSaturated = 1u << 0,
+  // v6 <= the minimum vertical thrust (the vehicle was asked to push downwards), or the
+  // desired tilt reached its limit: the desired attitude of ERRATA item 11 was clamped.
+  kStatusAttitudeClamped = 1u << 1,
+  // A state or reference entry was NaN or infinite: the command is the safe hover-thrust,
+  // zero-torque command and the controller's filters were reset.
+  kStatusNonFiniteInput = 1u << 2,
+  // The measured roll or pitch is within the singular-configuration margin of +-pi/2.
+  kStatusSingularAttitude = 1u << 3
+};
+
+}  // namespace rotorforge
+
+#endif  // ROTORFORGE_RUNTIME_TYPES_HPP

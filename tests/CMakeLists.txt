@@ -1,0 +1,7 @@
+include(GoogleTest)
+# One GoogleTest executable per layer; each folder registers its own.
+foreach(layer runtime model sim spec lmi observer tuning codegen cli reliability examples)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
