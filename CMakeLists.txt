@@ -39,7 +39,9 @@ set(ROTORFORGE_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(runtime)
 add_subdirectory(design)
-add_subdirectory(codegen)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/codegen/CMakeLists.txt)
+  add_subdirectory(codegen)
+endif()
 
 if(ROTORFORGE_BUILD_TESTS)
   enable_testing()

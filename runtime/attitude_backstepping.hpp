@@ -35,13 +35,8 @@ class AttitudeBackstepping {
   // U1..U3 into u; returns e1 (error), d(eps)/dt and e2 (surface).
   AttitudeErrors<T> compute(const T (&x)[12], T varpi, const AttitudeTarget<T>& target,
                             T (&u)[3]) const noexcept {
-    const AttitudeErrors<T> e = attitude_errors(x, target, c_);
-    T f[3];
-    attitude_drift(model_, x, varpi, f);
-    for (int i = 0; i < 3; ++i) {
-      u[i] = target.acceleration[i] + c_[i] * e.error_rate[i] - f[i] + e.error[i] +
-             k_bs_[i] * e.surface[i];
-    }
+    const AttitudeErrors<T> e = equivalent_control(model_, x, varpi, target, c_, u);
+    for (int i = 0; i < 3; ++i) u[i] += e.error[i] + k_bs_[i] * e.surface[i];
     return e;
   }
 

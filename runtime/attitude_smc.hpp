@@ -65,6 +65,19 @@ inline AttitudeErrors<T> attitude_errors(const T (&x)[12], const AttitudeTarget<
   return e;
 }
 
+// The equivalent control of (13)-(14): u_eq,i = chi_d'' + c_i d(eps_i)/dt - f_i(x), the input
+// that holds ds_i/dt = 0 on the model. Both attitude laws add their own term to it.
+template <class T>
+inline AttitudeErrors<T> equivalent_control(const ModelCoefficients<T>& m, const T (&x)[12],
+                                            T varpi, const AttitudeTarget<T>& d,
+                                            const T (&c)[3], T (&u_eq)[3]) noexcept {
+  const AttitudeErrors<T> e = attitude_errors(x, d, c);
+  T f[3];
+  attitude_drift(m, x, varpi, f);
+  for (int i = 0; i < 3; ++i) u_eq[i] = d.acceleration[i] + c[i] * e.error_rate[i] - f[i];
+  return e;
+}
+
 template <class T>
 class AttitudeSmc {
  public:
@@ -85,12 +98,9 @@ class AttitudeSmc {
   // U1..U3 of (43) into u; returns the errors and surfaces it used.
   AttitudeErrors<T> compute(const T (&x)[12], T varpi, const AttitudeTarget<T>& target,
                             T (&u)[3]) const noexcept {
-    const AttitudeErrors<T> e = attitude_errors(x, target, c_);
-    T f[3];
-    attitude_drift(model_, x, varpi, f);
+    const AttitudeErrors<T> e = equivalent_control(model_, x, varpi, target, c_, u);
     for (int i = 0; i < 3; ++i) {
-      u[i] = target.acceleration[i] + c_[i] * e.error_rate[i] - f[i] +
-             k_[i] * switching_function(switching_, e.surface[i], boundary_layer_);
+      u[i] += k_[i] * switching_function(switching_, e.surface[i], boundary_layer_);
     }
     return e;
   }

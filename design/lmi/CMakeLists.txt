@@ -7,6 +7,13 @@ add_library(rotorforge_lmi
   solver_status.cpp
   csdp_backend.cpp
   solve.cpp
+  observer_problem.cpp
+  condition.cpp
+  structural_checks.cpp
+  certificate.cpp
+  design_lmis.cpp
+  design_observer.cpp
+  builtin_models.cpp
 )
 target_include_directories(rotorforge_lmi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorforge_lmi

@@ -127,11 +127,14 @@ class Loader {
 
   // --- typed access with the table's defaults -----------------------------------------------
   YAML::Node lookup(const YAML::Node& base, const std::string& rel) const {
-    YAML::Node n = YAML::Clone(base);
+    // Node::reset re-points the handle; plain assignment would overwrite the node's content.
+    YAML::Node n;
+    n.reset(base);
     std::stringstream ss(rel);
     for (std::string part; std::getline(ss, part, '.');) {
       if (!n || !n.IsMap()) return YAML::Node();
-      n = n[part];
+      const YAML::Node child = n[part];
+      n.reset(child);
     }
     return n;
   }
@@ -142,7 +145,10 @@ class Loader {
     return YAML::Load(k ? k->default_yaml : std::string());
   }
   double number(const std::string& path) const { return value_or_default(root_, path, path).as<double>(); }
-  std::string text(const std::string& path) const { return value_or_default(root_, path, path).as<std::string>(); }
+  std::string text(const std::string& path) const {
+    const YAML::Node n = value_or_default(root_, path, path);
+    return n.IsNull() ? std::string() : n.as<std::string>();
+  }
   bool flag(const std::string& path) const { return value_or_default(root_, path, path).as<bool>(); }
   template <std::size_t N>
   void numbers(const std::string& path, double (&out)[N]) const {

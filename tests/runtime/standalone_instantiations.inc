@@ -39,6 +39,11 @@ template struct rotorforge::AttitudeErrors<Scalar>;
 template void rotorforge::attitude_drift<Scalar>(const rotorforge::ModelCoefficients<Scalar>&,
                                                  const Scalar (&)[12], Scalar,
                                                  Scalar (&)[3]) noexcept;
+template rotorforge::AttitudeErrors<Scalar> rotorforge::attitude_errors<Scalar>(
+    const Scalar (&)[12], const rotorforge::AttitudeTarget<Scalar>&, const Scalar (&)[3]) noexcept;
+template rotorforge::AttitudeErrors<Scalar> rotorforge::equivalent_control<Scalar>(
+    const rotorforge::ModelCoefficients<Scalar>&, const Scalar (&)[12], Scalar,
+    const rotorforge::AttitudeTarget<Scalar>&, const Scalar (&)[3], Scalar (&)[3]) noexcept;
 template class rotorforge::AttitudeSmc<Scalar>;
 #endif
 #ifdef ROTORFORGE_RUNTIME_ATTITUDE_BACKSTEPPING_HPP

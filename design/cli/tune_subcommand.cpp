@@ -1,0 +1,83 @@
+// rotorforge tune [SPEC] -o DIR [--budget N] [--seed S] [--threads T] [--quiet] [--json]
+// Tunes the controller gains by simulated tracking cost (design/tuning/tuner.hpp); writes
+// DIR/gains.json (readable by --gains and apply_gains_json), DIR/history.csv and
+// DIR/convergence.png. Exit 1 when no evaluated gains kept every scenario bounded.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "design/cli/commands.hpp"
+#include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
+#include "design/spec/spec.hpp"
+#include "design/tuning/progress_line.hpp"
+#include "design/tuning/tuner.hpp"
+#include "design/tuning/tuning_output.hpp"
+
+namespace rotorforge::cli {
+
+void register_tune(CLI::App& app, GlobalOptions& g) {
+  struct Options {
+    std::string spec, out;
+    long budget = -1;
+    long long seed = -1;
+    int threads = -1;
+    bool quiet = false, json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* c = app.add_subcommand("tune", "Tune the controller gains by simulated tracking cost; writes DIR/gains.json");
+  c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
+  c->add_option("-o,--output", o->out, "Output folder")->required();
+  c->add_option("--budget", o->budget, "Cost evaluations of the NLopt stages (overrides tuning.budget)");
+  c->add_option("--seed", o->seed, "Seed of the global stage and the Monte Carlo draws (overrides tuning.seed)");
+  c->add_option("--threads", o->threads, "Simulation threads, 0: one per core (overrides tuning.threads)");
+  c->add_flag("-q,--quiet", o->quiet, "No progress line and no summary");
+  c->add_flag("--json", o->json, "Print gains.json on stdout");
+  c->callback([o, &g]() {
+    spec::Spec s = spec::load_spec(o->spec);
+    // Overrides are checked here: the loader never saw them.
+    if (o->budget != -1) {
+      if (o->budget < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+      s.tuning.budget = o->budget;
+    }
+    if (o->seed != -1) {
+      if (o->seed < 0 || o->seed > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
+      s.tuning.seed = static_cast<std::uint64_t>(o->seed);
+    }
+    if (o->threads != -1) {
+      if (o->threads < 0 || o->threads > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
+      s.tuning.threads = o->threads;
+    }
+    const bool quiet = g.quiet || o->quiet;
+    OutputDir out(o->out);  // before the work: a bad -o fails now, not after the tuning
+
+    tuning::ProgressLine line(std::cerr, !quiet && ::isatty(STDERR_FILENO));
+    tuning::TuningResult r;
+    try {
+      r = tuning::tune(s, [&](const tuning::TuningProgress& p) { line.update(p); });
+    } catch (...) {
+      line.finish();
+      throw;
+    }
+    line.finish();
+
+    const nlohmann::json j = tuning::gains_json(r, s);
+    out.stage("gains.json", j.dump(2) + "\n");
+    out.stage("history.csv", tuning::history_csv(r));
+    tuning::plot_convergence(out.staging().string());
+    out.commit();
+    if (o->json) std::cout << j.dump(2) << "\n";
+    if (!quiet) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "tune: cost %.6g -> %.6g (%ld evaluations, %ld simulations, %d threads, %.1f s); Ipopt: %s\n",
+                    r.start.cost, r.final.cost, r.evaluations, r.simulations, r.threads, r.wall_time_s,
+                    r.ipopt.ran ? (r.ipopt.status + (r.ipopt.accepted ? ", kept" : ", not kept")).c_str()
+                                : ("skipped, " + r.ipopt.skipped_because).c_str());
+      std::cerr << buf;
+    }
+  });
+}
+
+}  // namespace rotorforge::cli

@@ -1,0 +1,40 @@
+// The observer problems built into the tool: the vertical take-off model of Section V-B,
+// eq. (58)-(60), with d_z/m = 0.005 (ERRATA "values the paper leaves out").
+//   takeoff          A = [[0, 1], [0, -d_z/m]]   (ERRATA item 12: drag acts on dz/dt, (58))
+//   takeoff-printed  A = [[0, 1], [-d_z/m, 0]]   (as printed in (59); the gains (61) were
+//                                                computed for it)
+// Both: B = [0; 1], E = [0; 1] (ERRATA item 13, r = 1), C = I2 (60).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "design/lmi/observer_problem.hpp"
+
+namespace rotorforge::observer {
+
+constexpr double kTakeoffDragOverMass = 0.005;  // d_z / m [1/s]
+
+// Defaults for the built-in models and for the spec's observer block (docs/observer.md
+// explains the choice).
+constexpr double kDefaultGamma = 10.0;          // learning rate, with ||E^T P E|| = 1
+constexpr double kDefaultSigma = 5.0;           // fast law integral weight [1/s]
+constexpr double kDefaultDecayRate = 1.0;       // least decay rate [1/s]
+constexpr double kDefaultDiskCenter = -5.0;     // [rad/s]
+constexpr double kDefaultDiskRadius = 5.0;      // [rad/s]: poles within 10 rad/s of 0
+constexpr double kDefaultSectorHalfAngleDeg = 45.0;  // damping ratio >= 0.707
+
+Objective default_objective();
+ObserverProblem takeoff_problem();
+ObserverProblem takeoff_printed_problem();
+// "takeoff" or "takeoff-printed"; nullopt for any other name.
+std::optional<ObserverProblem> builtin_problem(const std::string& model);
+
+// The paper's gains (61), computed for the printed A: L and F = [0 1] (with P = I they satisfy
+// (51) exactly: P A + A^T P - L - L^T = -I).
+Eigen::MatrixXd paper_gain_L();
+Eigen::MatrixXd paper_gain_F();
+
+}  // namespace rotorforge::observer

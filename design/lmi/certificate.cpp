@@ -1,0 +1,204 @@
+#include "design/lmi/certificate.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "design/lmi/structural_checks.hpp"
+
+namespace rotorforge::observer {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double max_eig(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose())).eigenvalues().maxCoeff();
+}
+
+double min_eig(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose())).eigenvalues().minCoeff();
+}
+
+double spectral_norm(const Eigen::MatrixXd& m) {
+  return m.size() == 0 ? 0.0 : Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues()(0);
+}
+
+// ||P||, the scale every definite condition is measured against (the LMIs are homogeneous).
+double scale_of(const Eigen::MatrixXd& p) {
+  return std::max(spectral_norm(p), std::numeric_limits<double>::min());
+}
+
+Eigen::MatrixXd blocks(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& c,
+                       const Eigen::MatrixXd& d) {
+  Eigen::MatrixXd m(a.rows() + c.rows(), a.cols() + b.cols());
+  m << a, b, c, d;
+  return m;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string dims_of(const char* name, const Eigen::MatrixXd& m) {
+  return std::string(name) + " is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+}
+
+// The gains' sizes against the problem's; empty when consistent.
+std::string gain_mismatch(const ObserverProblem& p, const ObserverGains& g) {
+  const auto n = p.A.rows(), q = p.C.rows(), r = p.E.cols();
+  std::string s;
+  auto need = [&](const char* name, const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
+    if (m.rows() != rows || m.cols() != cols)
+      s += (s.empty() ? "" : "; ") + dims_of(name, m) + ", expected " + std::to_string(rows) + "x" + std::to_string(cols);
+  };
+  need("P", g.P, n, n);
+  need("Y", g.Y, n, q);
+  need("F", g.F, r, q);
+  if (g.L) need("L", *g.L, n, q);
+  return s;
+}
+
+// Matrix conditions of Theorem 4.1 and of the fast law.
+void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const Eigen::MatrixXd& L,
+                        const CertificateTolerances& tol, Certificate& cert) {
+  const double pn = scale_of(g.P);
+  const Eigen::MatrixXd q = g.P * p.A - g.Y * p.C;  // P (A - L C) when Y = P L
+  auto& cs = cert.conditions;
+
+  cs.push_back(make_condition("P_symmetric", "P is symmetric", (g.P - g.P.transpose()).norm() / pn,
+                              Relation::less, tol.equality, "P is not symmetric"));
+  cert.min_eig_P = min_eig(g.P);
+  cs.push_back(make_condition("P_positive_definite", "min eig(P) / ||P|| > 0 (Theorem 4.1: P > 0)",
+                              cert.min_eig_P / pn, Relation::greater, tol.strict,
+                              "P is not positive definite: min eig(P) = " + number(cert.min_eig_P)));
+  cert.lyapunov_max_eig = max_eig(q + q.transpose());
+  cs.push_back(make_condition(
+      "lyapunov_51", "max eig(P A + A^T P - Y C - C^T Y^T) / ||P|| < 0 (51)",
+      cert.lyapunov_max_eig / pn, Relation::less, -tol.strict,
+      "P A + A^T P - Y C - C^T Y^T is not negative definite: its largest eigenvalue is " +
+          number(cert.lyapunov_max_eig)));
+  cert.equality_residual = (p.E.transpose() * g.P - g.F * p.C).norm() / pn;
+  cs.push_back(make_condition("equality_51", "||E^T P - F C|| / ||P|| is zero to rounding (51)",
+                              cert.equality_residual, Relation::less, tol.equality,
+                              "E^T P = F C does not hold: relative residual " + number(cert.equality_residual)));
+  if (g.L) {
+    const double scale = pn * L.norm() + g.Y.norm() + std::numeric_limits<double>::min();
+    const double res = (g.P * L - g.Y).norm() / scale;
+    cs.push_back(make_condition("gain_consistent", "L = P^-1 Y (52)", res, Relation::less, tol.equality,
+                                "the given L and Y disagree: ||P L - Y|| relative " + number(res)));
+  }
+  if (p.law == Law::fast) {
+    // The fast law's condition, derived in design_lmis.hpp.
+    const Eigen::MatrixXd ete = p.E.transpose() * g.P * p.E;
+    const Eigen::MatrixXd xi =
+        blocks(q + q.transpose(), -q.transpose() * p.E, -p.E.transpose() * q, -2.0 * p.sigma * ete);
+    const double v = max_eig(xi);
+    cs.push_back(make_condition(
+        "fast_law_lmi", "max eig([[He(Q), -Q^T E], [-E^T Q, -2 sigma E^T P E]]) / ||P|| < 0, Q = P A - Y C",
+        v / pn, Relation::less, -tol.strict,
+        "the fast law's stability condition fails (largest eigenvalue " + number(v) +
+            "): raise sigma or lower the observer gain"));
+  }
+  const Eigen::VectorXcd poles = (p.A - L * p.C).eigenvalues();
+  cert.poles.assign(poles.data(), poles.data() + poles.size());
+  cert.spectral_abscissa = poles.real().maxCoeff();
+  cs.push_back(make_condition("observer_stable", "max Re eig(A - L C) < 0", cert.spectral_abscissa,
+                              Relation::less, 0.0,
+                              "A - L C is not stable: spectral abscissa " + number(cert.spectral_abscissa)));
+}
+
+void objective_conditions(const ObserverProblem& p, const ObserverGains& g, double value,
+                          const CertificateTolerances& tol, Certificate& cert) {
+  const double pn = scale_of(g.P);
+  const Eigen::MatrixXd q = g.P * p.A - g.Y * p.C;
+  const Objective& obj = p.objective;
+  auto& cs = cert.conditions;
+  if (obj.kind == ObjectiveKind::decay_rate) {
+    const double v = max_eig(q + q.transpose() + 2.0 * value * g.P);
+    cs.push_back(make_condition("decay_rate_lmi", "max eig(He(P A - Y C) + 2 alpha P) / ||P|| < 0",
+                                v / pn, Relation::less, -tol.strict,
+                                "the decay-rate condition fails at alpha = " + number(value)));
+    cs.push_back(make_condition("decay_rate_requested", "the certified alpha reaches the requested decay_rate",
+                                value, Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
+                                "alpha = " + number(value) + " is below the requested " + number(obj.decay_rate)));
+    cs.push_back(make_condition("decay_rate_achieved", "-max Re eig(A - L C) >= alpha",
+                                -cert.spectral_abscissa, Relation::greater, value * (1.0 - 1e-9),
+                                "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(value)));
+  }
+  if (obj.kind == ObjectiveKind::min_gain) {
+    const double ny = spectral_norm(g.Y);
+    cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny, Relation::less,
+                                value * (1.0 + tol.equality) + std::numeric_limits<double>::min(),
+                                "||Y|| = " + number(ny) + " exceeds the bound " + number(value)));
+  }
+  if (obj.region.has_disk()) {
+    const double c = *obj.region.disk_center, r = *obj.region.disk_radius;
+    const double v = max_eig(blocks(-r * g.P, q - c * g.P, q.transpose() - c * g.P, -r * g.P));
+    cs.push_back(make_condition("disk_lmi", "max eig([[-r P, Q - c P], [*, -r P]]) / ||P|| < 0",
+                                v / pn, Relation::less, -tol.strict, "the disk condition fails"));
+    double worst = 0.0;
+    for (const auto& z : cert.poles) worst = std::max(worst, std::abs(z - c));
+    cs.push_back(make_condition("poles_in_disk", "max |eig(A - L C) - center| < radius", worst,
+                                Relation::less, r,
+                                "a pole lies " + number(worst) + " from the disk center, radius " + number(r)));
+  }
+  if (obj.region.has_sector()) {
+    const double th = *obj.region.sector_half_angle_deg * kPi / 180.0;
+    const Eigen::MatrixXd he = q + q.transpose(), sk = q - q.transpose();
+    const double v = max_eig(blocks(std::sin(th) * he, std::cos(th) * sk, -std::cos(th) * sk, std::sin(th) * he));
+    cs.push_back(make_condition("sector_lmi", "max eig(sector LMI) / ||P|| < 0", v / pn, Relation::less,
+                                -tol.strict, "the damping-sector condition fails"));
+    double worst = 0.0;  // angle of -z from the positive real axis, degrees
+    for (const auto& z : cert.poles) worst = std::max(worst, std::abs(std::arg(-z)) * 180.0 / kPi);
+    cs.push_back(make_condition("poles_in_sector", "max angle of a pole from the negative real axis < theta [deg]",
+                                worst, Relation::less, *obj.region.sector_half_angle_deg,
+                                "a pole is " + number(worst) + " deg from the negative real axis"));
+  }
+}
+
+}  // namespace
+
+const Condition* Certificate::find(const std::string& name) const {
+  for (const auto& c : conditions)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+Certificate certify(const ObserverProblem& problem, const ObserverGains& gains, double objective_value,
+                    const CertificateTolerances& tol) {
+  Certificate cert;
+  cert.conditions = structural_conditions(problem);
+  if (cert.conditions.front().passed) {
+    const std::string mismatch = gain_mismatch(problem, gains);
+    cert.conditions.push_back(make_condition("gain_dimensions", "P, Y, F (and L) match the model's sizes",
+                                             mismatch.empty() ? 0.0 : 1.0, Relation::equal, 0.0, mismatch));
+    if (mismatch.empty()) {
+      const bool finite = gains.P.allFinite() && gains.Y.allFinite() && gains.F.allFinite() &&
+                          (!gains.L || gains.L->allFinite());
+      cert.conditions.push_back(make_condition("finite", "every entry of P, Y, F, L is finite",
+                                               finite ? 0.0 : 1.0, Relation::equal, 0.0,
+                                               "a matrix holds NaN or Inf"));
+      if (finite) {
+        const Eigen::MatrixXd L = gains.L ? *gains.L : Eigen::MatrixXd(gains.P.ldlt().solve(gains.Y));
+        theorem_conditions(problem, gains, L, tol, cert);
+        objective_conditions(problem, gains, objective_value, tol, cert);
+      }
+    }
+  }
+  cert.passed = true;
+  for (const auto& c : cert.conditions) {
+    if (c.passed) continue;
+    cert.passed = false;
+    cert.first_failure = c.name;
+    cert.reason = c.explanation;
+    break;
+  }
+  return cert;
+}
+
+}  // namespace rotorforge::observer

@@ -1,0 +1,60 @@
+// The certificate of an observer design, computed with Eigen alone from the matrices, never
+// from what a solver reports: an answer that fails it is not a design.
+//
+// In order (the first failing condition is named):
+//   structural_checks.hpp: dimensions, Gamma > 0, sigma > 0 (fast law), rank(E) = r,
+//                          rank(CE) = rank(E), detectability
+//   P_symmetric, P_positive_definite           min eig(P) / ||P|| > tol
+//   lyapunov_51      max eig(P A + A^T P - Y C - C^T Y^T) / ||P|| < -tol      (51)
+//   equality_51      ||E^T P - F C|| / ||P|| < tol_eq                         (51)
+//   gain_consistent  ||P L - Y|| small, when L is given as well as Y          (52)
+//   fast_law_lmi     the fast law's condition (design_lmis.hpp), law = fast
+//   observer_stable  spectral abscissa of A - L C < 0
+//   objective        decay_rate_lmi, decay_rate_achieved | gain_bound, and for a pole region
+//                    disk_lmi, poles_in_disk, sector_lmi, poles_in_sector
+#pragma once
+
+#include <complex>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "design/lmi/condition.hpp"
+#include "design/lmi/observer_problem.hpp"
+
+namespace rotorforge::observer {
+
+struct CertificateTolerances {
+  double strict = 1e-9;    // a definite condition must hold by this much, relative to ||P||
+  double equality = 1e-6;  // equalities, relative
+};
+
+struct ObserverGains {
+  Eigen::MatrixXd P, Y, F;
+  std::optional<Eigen::MatrixXd> L;  // certified as given when present; else P^-1 Y
+};
+
+struct Certificate {
+  bool passed = false;
+  std::string first_failure;  // name of the first failing condition; empty when passed
+  std::string reason;         // its explanation
+  std::vector<Condition> conditions;
+  std::vector<std::complex<double>> poles;  // eig(A - L C)
+
+  // Headline margins (NaN when not evaluated).
+  double min_eig_P = std::numeric_limits<double>::quiet_NaN();
+  double lyapunov_max_eig = std::numeric_limits<double>::quiet_NaN();  // of (51), absolute
+  double equality_residual = std::numeric_limits<double>::quiet_NaN();  // relative to ||P||
+  double spectral_abscissa = std::numeric_limits<double>::quiet_NaN();  // of A - L C
+
+  const Condition* find(const std::string& name) const;
+};
+
+// objective_value: the decay rate alpha for decay_rate, the bound t for min_gain.
+Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
+                    double objective_value, const CertificateTolerances& tol = {});
+
+}  // namespace rotorforge::observer

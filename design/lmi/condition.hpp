@@ -1,0 +1,27 @@
+// One checked condition of an observer certificate: what it asserts, the number measured,
+// and whether it holds. Conditions are reported in order; the first failing one is named.
+#pragma once
+
+#include <string>
+
+namespace rotorforge::observer {
+
+enum class Relation { less, greater, equal };
+
+struct Condition {
+  std::string name;         // stable identifier, e.g. "lyapunov_51"
+  std::string meaning;      // what the condition asserts
+  double value = 0.0;       // the measured number
+  Relation relation = Relation::less;
+  double limit = 0.0;       // passes iff value <relation> limit
+  bool passed = false;
+  std::string explanation;  // why it failed, in plain words (empty when it holds)
+};
+
+// Fills passed from value, relation and limit; explanation is kept only on failure.
+Condition make_condition(std::string name, std::string meaning, double value, Relation relation,
+                         double limit, std::string explanation_if_failed);
+
+std::string relation_symbol(Relation r);
+
+}  // namespace rotorforge::observer

@@ -1,0 +1,62 @@
+// The fault-estimation observer problem of Section IV and its design.
+//
+// Plant (44):      dx/dt = A x + B u + E f,   y = C x
+// Observer (46):   dx^/dt = A x^ + B u + E f^ - L (y^ - y),   y^ = C x^
+// Errors (47):     e_x = x^ - x,  e_y = y^ - y = C e_x,  e_f = f^ - f
+// Fault laws:      adaptive (49):  df^/dt = -Gamma F e_y
+//                  fast (PI):      df^/dt = -Gamma F (de_y/dt + sigma e_y)
+//                                  (Zhang, Jiang, Cocquempot, IJCAS 6(3), 2008, with the sign
+//                                  of (49) because e_y = y^ - y as in (47))
+// Theorem 4.1 (51): P > 0, P A + A^T P - Y C - C^T Y^T < 0, E^T P = F C; L = P^-1 Y (52).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Dense>
+
+namespace rotorforge::observer {
+
+enum class Law { adaptive, fast };
+
+enum class ObjectiveKind {
+  feasibility,  // any solution of the law's LMI
+  decay_rate,   // He(P A - Y C) + 2 alpha P < 0: error decays at least like exp(-alpha t)
+  min_gain,     // minimise t with ||Y|| <= t, i.e. [[t I, Y], [Y^T, t I]] >= 0
+};
+
+// Chilali-Gahinet LMI regions for eig(A - L C); each part is optional.
+struct PoleRegion {
+  std::optional<double> disk_center;  // [rad/s], a point on the real axis (negative: stable)
+  std::optional<double> disk_radius;  // [rad/s]
+  std::optional<double> sector_half_angle_deg;  // about the negative real axis, in (0, 90)
+
+  bool has_disk() const { return disk_center.has_value() && disk_radius.has_value(); }
+  bool has_sector() const { return sector_half_angle_deg.has_value(); }
+};
+
+struct Objective {
+  ObjectiveKind kind = ObjectiveKind::decay_rate;
+  // decay_rate: the least acceptable alpha [1/s]. With a disk the design maximises alpha
+  // inside it by bisection; without one this alpha is imposed as is (a full-order observer of
+  // a measured state reaches any rate, so the maximum would be unbounded).
+  double decay_rate = 0.0;
+  PoleRegion region;
+};
+
+struct ObserverProblem {
+  std::string model = "custom";  // takeoff | takeoff-printed | custom
+  Eigen::MatrixXd A, B, C, E;    // n x n, n x m, p x n, n x r
+  Eigen::MatrixXd Gamma;         // r x r learning rate, symmetric positive definite
+  double sigma = 1.0;            // PI law weight of the integral term [1/s]
+  Law law = Law::adaptive;
+  Objective objective;
+};
+
+std::string law_name(Law law);
+std::string objective_name(ObjectiveKind kind);
+// nullopt for an unknown name.
+std::optional<Law> law_from_name(const std::string& name);
+std::optional<ObjectiveKind> objective_from_name(const std::string& name);
+
+}  // namespace rotorforge::observer

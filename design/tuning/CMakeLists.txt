@@ -1,0 +1,20 @@
+# rotorforge_tuning: gain auto-tuning by simulated tracking cost (NLopt global + local
+# stages, Ipopt constrained refinement), simulations on a thread pool.
+add_library(rotorforge_tuning STATIC
+  thread_pool.cpp
+  decision_space.cpp
+  scenario_set.cpp
+  tuning_cost.cpp
+  evaluator.cpp
+  tracked_objective.cpp
+  nlopt_stages.cpp
+  finite_differences.cpp
+  ipopt_refinement.cpp
+  tuner.cpp
+  tuning_output.cpp
+  progress_line.cpp)
+target_include_directories(rotorforge_tuning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorforge_tuning
+  PUBLIC rotorforge_runs rotorforge_common nlohmann_json::nlohmann_json
+  PRIVATE rotorforge_report NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+target_compile_options(rotorforge_tuning PRIVATE ${ROTORFORGE_WARNINGS})

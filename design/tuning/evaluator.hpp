@@ -1,0 +1,53 @@
+// Evaluates candidate points of the decision space: flies every scenario of the set with the
+// decoded gains (run_scenario, no trace) and scores the runs (tuning_cost.hpp). The runs of
+// one call, for one point or for a batch of finite-difference probes, are independent jobs
+// on the thread pool; each writes its own slot, and the slots are combined in scenario order,
+// so the numbers are the same bit for bit with any thread count.
+#pragma once
+
+#include <vector>
+
+#include "design/runs/run_scenario.hpp"
+#include "design/sim/scenario.hpp"
+#include "design/spec/spec.hpp"
+#include "design/tuning/decision_space.hpp"
+#include "design/tuning/thread_pool.hpp"
+#include "design/tuning/tuning_cost.hpp"
+
+namespace rotorforge::tuning {
+
+struct PointResult {
+  double cost = 0;                      // aggregate over the scenarios
+  std::vector<ScenarioCost> scenarios;  // in the set's order
+  bool stable = false;                  // no run diverged
+  double peak_tilt = 0;                 // max over the runs [rad]
+  double peak_rotor_speed = 0;          // [rad/s]
+};
+
+class Evaluator {
+ public:
+  // The spec supplies the vehicle, the simulation settings, the switching function and the
+  // gains that are not searched. All references must outlive the evaluator.
+  Evaluator(const spec::Spec& spec, const std::vector<sim::Scenario>& scenarios, const DecisionSpace& space,
+            const CostSettings& cost, runs::ControllerKind controller, ThreadPool& pool);
+
+  PointResult evaluate(const std::vector<double>& x) const;
+  // All points' runs in one parallel batch; results in the points' order.
+  std::vector<PointResult> evaluate_batch(const std::vector<std::vector<double>>& xs) const;
+
+  ControllerGains<double> gains(const std::vector<double>& x) const { return space_.decode(x, spec_.controller.gains); }
+  std::size_t scenario_count() const noexcept { return scenarios_.size(); }
+  // Simulations run so far (every scenario of every point).
+  long simulations() const noexcept { return simulations_; }
+
+ private:
+  const spec::Spec& spec_;
+  const std::vector<sim::Scenario>& scenarios_;
+  const DecisionSpace& space_;
+  CostSettings cost_;
+  runs::RunOptions run_options_;
+  ThreadPool& pool_;
+  mutable long simulations_ = 0;
+};
+
+}  // namespace rotorforge::tuning

@@ -1,0 +1,85 @@
+#include "design/tuning/tuning_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "design/common/errors.hpp"
+
+namespace rotorforge::tuning {
+
+CostSettings cost_settings(const spec::TuningSettings& t, const std::string& file) {
+  CostSettings s;
+  if (t.cost == "ise") s.tracking = TrackingTerm::kIse;
+  else if (t.cost == "itae") s.tracking = TrackingTerm::kItae;
+  else throw InputError(file, t.line, "tuning.cost", "`" + t.cost + "` is not one of ise|itae");
+  if (t.aggregate == "mean") s.aggregate = Aggregate::kMean;
+  else if (t.aggregate == "worst") s.aggregate = Aggregate::kWorst;
+  else if (t.aggregate == "mean+worst") s.aggregate = Aggregate::kMeanPlusWorst;
+  else throw InputError(file, t.line, "tuning.aggregate", "`" + t.aggregate + "` is not one of mean|worst|mean+worst");
+  auto nonnegative = [&](double v, const char* key) {
+    if (!(v >= 0) || !std::isfinite(v)) throw InputError(file, t.line, key, "must be a finite number >= 0");
+    return v;
+  };
+  s.chattering_weight = nonnegative(t.chattering_weight, "tuning.chattering_weight");
+  s.saturation_weight = nonnegative(t.saturation_weight, "tuning.saturation_weight");
+  s.divergence_penalty = nonnegative(t.divergence_penalty, "tuning.divergence_penalty");
+  if (!(t.tilt_limit > 0 && t.tilt_limit < M_PI / 2))
+    throw InputError(file, t.line, "tuning.tilt_limit", "must lie in (0, pi/2) rad");
+  s.tilt_limit = t.tilt_limit;
+  return s;
+}
+
+const char* to_string(Aggregate a) noexcept {
+  switch (a) {
+    case Aggregate::kMean: return "mean";
+    case Aggregate::kWorst: return "worst";
+    case Aggregate::kMeanPlusWorst: return "mean+worst";
+  }
+  return "?";
+}
+
+const char* to_string(TrackingTerm t) noexcept { return t == TrackingTerm::kIse ? "ise" : "itae"; }
+
+ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s) {
+  ScenarioCost c;
+  c.scenario = m.scenario;
+  c.max_tilt = m.max_tilt;
+  c.max_rotor_speed = m.max_rotor_speed;
+  c.tracking = s.tracking == TrackingTerm::kIse ? m.integral_squared_error : m.itae;
+  double tv = 0;
+  for (double v : m.total_variation) tv += v;
+  c.chattering = s.chattering_weight * tv;
+  c.saturation = s.saturation_weight * m.saturation_fraction;
+  if (m.max_tilt > s.tilt_limit) {
+    const double excess = (m.max_tilt - s.tilt_limit) / (M_PI / 2 - s.tilt_limit);
+    c.tilt = s.divergence_penalty * excess * excess;
+  }
+  c.cost = c.tracking + c.chattering + c.saturation + c.tilt;
+  // A run whose numbers are not finite is no flight either (it would poison the mean).
+  c.diverged = m.divergence.diverged || !std::isfinite(c.cost);
+  if (c.diverged) {
+    c.divergence_time = m.divergence.diverged ? m.divergence.time : 0.0;
+    c.divergence_reason = m.divergence.diverged ? m.divergence.reason : "non-finite metrics";
+    const double lived = duration > 0 ? std::clamp(c.divergence_time / duration, 0.0, 1.0) : 0.0;
+    c.cost = s.divergence_penalty * (2.0 - lived);
+  }
+  return c;
+}
+
+double aggregate_cost(const std::vector<ScenarioCost>& runs, Aggregate a) {
+  if (runs.empty()) return 0.0;
+  double sum = 0, worst = -INFINITY;
+  for (const ScenarioCost& r : runs) {
+    sum += r.cost;
+    worst = std::max(worst, r.cost);
+  }
+  const double mean = sum / static_cast<double>(runs.size());
+  switch (a) {
+    case Aggregate::kMean: return mean;
+    case Aggregate::kWorst: return worst;
+    case Aggregate::kMeanPlusWorst: return mean + worst;
+  }
+  return mean;
+}
+
+}  // namespace rotorforge::tuning

@@ -1,0 +1,63 @@
+// The cost the tuner minimises, per scenario run and over the scenario set.
+//
+// Per run (metrics over the spec's window, design/sim/metrics.hpp):
+//   tracking    ISE = int(|e_p|^2 + e_psi^2) dt, or ITAE = int t (|e_p| + |e_psi|) dt
+//   chattering  lambda * sum_i TV(U_i), lambda = tuning.chattering_weight; TV is the total
+//               variation of U1..U4, the cost of the switching term of (14), (43)
+//   saturation  tuning.saturation_weight * (share of control steps whose Omega_i^2 left
+//               the rotors' range)
+//   tilt        P * ((max_tilt - tilt_limit) / (pi/2 - tilt_limit))^2 above the limit:
+//               zero at the limit, rising smoothly to the divergence penalty P at the
+//               singular attitude of (2b) and (42), where a run diverges anyway
+// A diverged run costs P * (2 - t_div / T) instead (T the scenario's duration): always more
+// than P, and more the earlier it diverged, so an optimizer standing among unstable gains
+// still sees which way is "less unstable".
+//
+// Over the set: the mean, the worst, or their sum (tuning.aggregate).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "design/sim/metrics.hpp"
+#include "design/spec/spec.hpp"
+
+namespace rotorforge::tuning {
+
+enum class TrackingTerm { kIse, kItae };
+enum class Aggregate { kMean, kWorst, kMeanPlusWorst };
+
+struct CostSettings {
+  TrackingTerm tracking = TrackingTerm::kIse;
+  Aggregate aggregate = Aggregate::kMean;
+  double chattering_weight = 1e-4;
+  double saturation_weight = 0.0;
+  double tilt_limit = 0.8;
+  double divergence_penalty = 1e4;
+};
+
+// From the spec's tuning block; InputError naming tuning.cost / tuning.aggregate for an
+// unknown name.
+CostSettings cost_settings(const spec::TuningSettings& t, const std::string& file);
+const char* to_string(Aggregate a) noexcept;
+const char* to_string(TrackingTerm t) noexcept;
+
+struct ScenarioCost {
+  std::string scenario;
+  double cost = 0;  // the sum of the terms below, or the divergence cost
+  double tracking = 0, chattering = 0, saturation = 0, tilt = 0;
+  bool diverged = false;
+  double divergence_time = 0;  // [s], when diverged
+  std::string divergence_reason;
+  double max_tilt = 0;         // [rad]
+  double max_rotor_speed = 0;  // [rad/s]
+};
+
+// The cost of one run of `duration` seconds.
+ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s);
+
+// The aggregate of the runs' costs (in their order; the sum is taken in that order so the
+// value does not depend on which thread finished first).
+double aggregate_cost(const std::vector<ScenarioCost>& runs, Aggregate a);
+
+}  // namespace rotorforge::tuning

@@ -1,0 +1,13 @@
+# The runtime fault observer (runtime/fault_observer.hpp) on the linear take-off model.
+add_executable(rotorforge_observer_tests fault_observer_test.cpp)
+target_link_libraries(rotorforge_observer_tests PRIVATE rotorforge_lmi rotorforge_runtime GTest::gtest_main)
+target_compile_options(rotorforge_observer_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_observer_tests)
+
+# Compile-only: the observer under the generated header's strict flags, float and double.
+add_library(rotorforge_fault_observer_strict OBJECT fault_observer_strict.cpp)
+target_link_libraries(rotorforge_fault_observer_strict PRIVATE rotorforge_runtime)
+set_target_properties(rotorforge_fault_observer_strict PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
+target_compile_options(rotorforge_fault_observer_strict PRIVATE
+  -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror -fno-exceptions -fno-rtti)
+add_dependencies(rotorforge_observer_tests rotorforge_fault_observer_strict)

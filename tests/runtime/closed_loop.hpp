@@ -1,0 +1,114 @@
+// Test-only closed loop: a runtime Controller<T> flying the test plant on the paper's
+// Section V reference, and the metrics the tests assert on.
+#ifndef ROTORFORGE_TESTS_RUNTIME_CLOSED_LOOP_HPP
+#define ROTORFORGE_TESTS_RUNTIME_CLOSED_LOOP_HPP
+
+#include <cmath>
+#include <limits>
+
+#include "runtime/controller.hpp"
+#include "tests/runtime/test_plant.hpp"
+
+namespace rotorforge {
+namespace testing {
+
+// The controller configuration for Table 1 case 1 with the default gains.
+template <class T>
+ControllerConfig<T> paper_config(T sample_period = T(0.001)) {
+  ControllerConfig<T> c{};
+  c.vehicle = paper_vehicle<T>();
+  c.gains = default_gains<T>();
+  c.switching = Switching::kSign;
+  c.law = AttitudeLaw::kSlidingMode;
+  c.control_filter = false;
+  c.sample_period = sample_period;
+  c.max_rotor_speed = std::numeric_limits<T>::infinity();
+  c.max_tilt = T(1.2);
+  c.min_vertical_acceleration = T(0.1) * c.vehicle.gravity;
+  return c;
+}
+
+// The plant's double reference in the controller's scalar type.
+template <class T>
+Reference<T> cast_reference(const Reference<double>& r) {
+  Reference<T> out{};
+  for (int j = 0; j < 3; ++j) {
+    out.position[j] = static_cast<T>(r.position[j]);
+    out.velocity[j] = static_cast<T>(r.velocity[j]);
+    out.acceleration[j] = static_cast<T>(r.acceleration[j]);
+  }
+  out.yaw = static_cast<T>(r.yaw);
+  out.yaw_rate = static_cast<T>(r.yaw_rate);
+  out.yaw_acceleration = static_cast<T>(r.yaw_acceleration);
+  return out;
+}
+
+struct TrackingResult {
+  double rms_position_error = 0.0;  // over the window
+  double max_position_error = 0.0;  // over the window
+  double rms_yaw_error = 0.0;       // over the window
+  double saturated_fraction = 0.0;  // samples with kStatusRotorSaturated, whole run
+  bool finite = true;
+};
+
+// How the plant receives the command.
+enum class Actuation {
+  kInputs,  // U1..U4 into (9) directly, as in the paper (no rotor limits)
+  kRotors   // the clipped Omega_i^2 through the plant's own mixer (physical)
+};
+
+// Flies the reference from hover at the origin for `duration` seconds; errors are taken
+// over [window_start, duration].
+template <class T>
+TrackingResult fly_paper_reference(const ControllerConfig<T>& config, Actuation actuation,
+                                   double duration = 20.0, double window_start = 5.0) {
+  Controller<T> controller(config);
+  const TestPlant plant;
+  const double h = static_cast<double>(config.sample_period);
+  const int steps = static_cast<int>(std::lround(duration / h));
+  double x[12] = {};
+  TrackingResult out;
+  double sum_e2 = 0.0, sum_yaw2 = 0.0;
+  int in_window = 0, saturated = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * h;
+    const Reference<double> r = paper_reference(t);
+    T xs[12];
+    for (int i = 0; i < 12; ++i) xs[i] = static_cast<T>(x[i]);
+    const Command<T> cmd = controller.update(xs, cast_reference<T>(r));
+    if (cmd.status & kStatusRotorSaturated) ++saturated;
+    if (t >= window_start) {
+      const double ex = r.position[0] - x[kX], ey = r.position[1] - x[kY];
+      const double ez = r.position[2] - x[kZ];
+      const double e = std::sqrt(ex * ex + ey * ey + ez * ez);
+      sum_e2 += e * e;
+      if (e > out.max_position_error) out.max_position_error = e;
+      const double eyaw = r.yaw - x[kPsi];
+      sum_yaw2 += eyaw * eyaw;
+      ++in_window;
+    }
+    if (actuation == Actuation::kInputs) {
+      double u[4];
+      for (int i = 0; i < 4; ++i) u[i] = static_cast<double>(cmd.u[i]);
+      plant.step_inputs(x, u, static_cast<double>(controller.diagnostics().gyro_speed), h);
+    } else {
+      double w[4];
+      for (int i = 0; i < 4; ++i) w[i] = static_cast<double>(cmd.rotor_speed_squared[i]);
+      plant.step_rotors(x, w, h);
+    }
+    for (int i = 0; i < 12; ++i) out.finite = out.finite && std::isfinite(x[i]);
+    if (!out.finite) break;
+  }
+  out.rms_position_error = in_window > 0 ? std::sqrt(sum_e2 / in_window)
+                                         : std::numeric_limits<double>::infinity();
+  out.rms_yaw_error = in_window > 0 ? std::sqrt(sum_yaw2 / in_window)
+                                    : std::numeric_limits<double>::infinity();
+  if (!out.finite) out.rms_position_error = std::numeric_limits<double>::infinity();
+  out.saturated_fraction = static_cast<double>(saturated) / steps;
+  return out;
+}
+
+}  // namespace testing
+}  // namespace rotorforge
+
+#endif  // ROTORFORGE_TESTS_RUNTIME_CLOSED_LOOP_HPP
