@@ -17,6 +17,7 @@ vehicle:                              # Table 1, case 1; ERRATA.md defaults for 
 
 plant:
   model: design                       # design (eq. 9) | rigid_body (2b) and (4) exactly
+  actuators: ideal                    # ideal (no rotor limits, as the paper) | clipped to [0, max_rotor_speed^2]
 
 simulation:
   duration: 20.0                      # s
@@ -26,13 +27,13 @@ simulation:
   seed: 1                             # noise of scenario III
 
 controller:                           # Section III; starting gains for the tuner
-  c: [6.0, 6.0, 6.0]
-  k: [0.5, 0.5, 0.5]
-  rho: [2.0, 4.0, 2.0, 4.0, 2.0, 4.0]
-  k_bs: [6.0, 6.0, 6.0]               # standard backstepping, for comparison
-  switching: saturation               # sign (as printed) | saturation | tanh
+  c: [2.0, 2.0, 2.0]
+  k: [0.3, 0.3, 0.3]
+  rho: [2.0, 2.0, 2.0, 2.0, 2.0, 2.0]
+  k_bs: [1.0, 1.0, 1.0]               # standard backstepping, for comparison
+  switching: sign                     # sign (as printed) | saturation | tanh
   boundary_layer: 0.05
-  command_filter: {frequency: 40.0, damping: 1.0}
+  command_filter: {frequency: 20.0, damping: 1.0}
   control_filter: {enabled: false, bandwidth: 8.0}
   sample_period: 0.001
 

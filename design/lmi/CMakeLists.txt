@@ -14,10 +14,17 @@ add_library(rotorforge_lmi
   design_lmis.cpp
   design_observer.cpp
   builtin_models.cpp
+  observer_json.cpp
+  did_you_mean.cpp
+  observer_yaml.cpp
 )
 target_include_directories(rotorforge_lmi PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorforge_lmi
-  PUBLIC Eigen3::Eigen rotorforge_runtime
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp rotorforge_runtime
   PRIVATE CSDP::CSDP)
 target_compile_options(rotorforge_lmi PRIVATE ${ROTORFORGE_WARNINGS})
 add_library(rotorforge::lmi ALIAS rotorforge_lmi)
+# errors.hpp lives in design/common; link its library when that layer defines one.
+if(TARGET rotorforge_common)
+  target_link_libraries(rotorforge_lmi PUBLIC rotorforge_common)
+endif()

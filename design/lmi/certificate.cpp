@@ -118,22 +118,26 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
   const Eigen::MatrixXd q = g.P * p.A - g.Y * p.C;
   const Objective& obj = p.objective;
   auto& cs = cert.conditions;
-  if (obj.kind == ObjectiveKind::decay_rate) {
-    const double v = max_eig(q + q.transpose() + 2.0 * value * g.P);
+  // The decay_rate objective certifies the alpha it reached; the others the one requested.
+  const bool maximised = obj.kind == ObjectiveKind::decay_rate;
+  const double alpha = maximised ? value : obj.decay_rate;
+  if (maximised || alpha > 0.0) {
+    const double v = max_eig(q + q.transpose() + 2.0 * alpha * g.P);
     cs.push_back(make_condition("decay_rate_lmi", "max eig(He(P A - Y C) + 2 alpha P) / ||P|| < 0",
                                 v / pn, Relation::less, -tol.strict,
-                                "the decay-rate condition fails at alpha = " + number(value)));
-    cs.push_back(make_condition("decay_rate_requested", "the certified alpha reaches the requested decay_rate",
-                                value, Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
-                                "alpha = " + number(value) + " is below the requested " + number(obj.decay_rate)));
+                                "the decay-rate condition fails at alpha = " + number(alpha)));
+    if (maximised)
+      cs.push_back(make_condition("decay_rate_requested", "the certified alpha reaches the requested decay_rate",
+                                  alpha, Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
+                                  "alpha = " + number(alpha) + " is below the requested " + number(obj.decay_rate)));
     cs.push_back(make_condition("decay_rate_achieved", "-max Re eig(A - L C) >= alpha",
-                                -cert.spectral_abscissa, Relation::greater, value * (1.0 - 1e-9),
-                                "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(value)));
+                                -cert.spectral_abscissa, Relation::greater, alpha * (1.0 - 1e-9),
+                                "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(alpha)));
   }
   if (obj.kind == ObjectiveKind::min_gain) {
     const double ny = spectral_norm(g.Y);
     cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny, Relation::less,
-                                value * (1.0 + tol.equality) + std::numeric_limits<double>::min(),
+                                value + tol.equality * std::max(value, pn),
                                 "||Y|| = " + number(ny) + " exceeds the bound " + number(value)));
   }
   if (obj.region.has_disk()) {

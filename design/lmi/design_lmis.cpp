@@ -34,8 +34,7 @@ ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
   }
 
   const Objective& obj = p.objective;
-  if (obj.kind == ObjectiveKind::decay_rate && alpha > 0.0)
-    prob.add(HeQ + 2.0 * alpha * Pe < 0.0, "decay_rate");
+  if (alpha > 0.0) prob.add(HeQ + 2.0 * alpha * Pe < 0.0, "decay_rate");
   if (obj.region.has_disk()) {
     const double c = *obj.region.disk_center, rad = *obj.region.disk_radius;
     prob.add(lmi::symmetric_block(-rad * Pe, Q - c * Pe, -rad * Pe) < 0.0, "disk");

@@ -44,7 +44,7 @@ struct ObserverLmi {
   std::optional<lmi::MatrixVar> t;  // min_gain only
 };
 
-// alpha: the decay rate imposed when the objective is decay_rate (ignored otherwise).
+// alpha: the decay rate imposed (none when 0); the decay_rate objective varies it.
 ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha);
 
 }  // namespace rotorforge::observer

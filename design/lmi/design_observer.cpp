@@ -69,7 +69,7 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o, 
   if (lmi::has_solution(a.status))
     throw NoSolution("certificate", a.certificate.first_failure + ": " + a.certificate.reason);
   std::string what = p.law == Law::adaptive ? "Theorem 4.1 (51)" : "the fast law's condition";
-  if (p.objective.kind == ObjectiveKind::decay_rate && alpha > 0.0)
+  if (alpha > 0.0)
     what += " with decay rate " + std::to_string(alpha);
   if (p.objective.region.has_disk() || p.objective.region.has_sector()) what += " inside the pole region";
   throw NoSolution("lmi", what + " has no solution (solver: " + lmi::status_name(a.status) + ", " +
@@ -103,7 +103,7 @@ ObserverDesign design_observer(const ObserverProblem& problem, const DesignOptio
   ObserverDesign d;
   d.problem = problem;
   const Objective& obj = problem.objective;
-  const double alpha0 = obj.kind == ObjectiveKind::decay_rate ? obj.decay_rate : 0.0;
+  const double alpha0 = obj.decay_rate;  // a constraint for every objective
   Attempt best = attempt(problem, alpha0, options, d);
   if (!best.accepted()) reject(problem, best, alpha0);
   if (obj.kind == ObjectiveKind::decay_rate && obj.region.has_disk()) {

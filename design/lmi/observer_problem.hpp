@@ -37,9 +37,10 @@ struct PoleRegion {
 
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::decay_rate;
-  // decay_rate: the least acceptable alpha [1/s]. With a disk the design maximises alpha
-  // inside it by bisection; without one this alpha is imposed as is (a full-order observer of
-  // a measured state reaches any rate, so the maximum would be unbounded).
+  // The least decay rate alpha [1/s], imposed by every objective when > 0. The decay_rate
+  // objective also maximises alpha inside the disk by bisection when a disk is given; without
+  // one alpha is imposed as is (a full-order observer of a measured state reaches any rate,
+  // so the maximum would be unbounded).
   double decay_rate = 0.0;
   PoleRegion region;
 };

@@ -33,6 +33,7 @@ sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptio
   o.divergence_bound = spec.simulation.divergence_bound;
   o.trace_period = opt.record_trace ? std::max(spec.simulation.trace_period, o.control_period) : 0.0;
   o.controller_name = to_string(opt.controller);
+  o.ideal_actuators = spec.ideal_actuators;
   return o;
 }
 

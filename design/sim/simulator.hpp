@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -29,6 +30,10 @@ struct SimulationOptions {
   double divergence_bound = 50.0;  // position error [m] beyond which the run diverged
   double trace_period = 0.01;      // [s]; 0 records no trace
   std::string controller_name;
+  // true: the plant receives the squared rotor speeds that the command's U asks for through
+  // the nominal mixer, negative ones included (the paper's model (9) has no rotor limits);
+  // false: the command's clipped rotor_speed_squared, as a real vehicle would.
+  bool ideal_actuators = true;
 };
 
 struct SimulationResult {
@@ -76,6 +81,7 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
   Reference<double> ref{};
   double row[32];
   const double control_dt = per_control * opt.step;
+  const Mixer<double> nominal_mixer(nominal, std::numeric_limits<double>::infinity());
 
   for (long k = 0;; ++k) {
     const double t = k * opt.step;
@@ -85,7 +91,12 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
       double xa[kStateSize];
       for (int i = 0; i < kStateSize; ++i) xa[i] = x[i];
       cmd = ctrl.update(xa, ref);
-      for (int i = 0; i < 4; ++i) in.rotor_speed_squared[i] = cmd.rotor_speed_squared[i];
+      if (opt.ideal_actuators) {
+        double clipped[4];
+        nominal_mixer.to_rotor_speeds_squared(cmd.u, in.rotor_speed_squared, clipped);
+      } else {
+        for (int i = 0; i < 4; ++i) in.rotor_speed_squared[i] = cmd.rotor_speed_squared[i];
+      }
       acc.on_control_step(t, control_dt, x, ref, cmd);
       if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
     }

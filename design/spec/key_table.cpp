@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "runtime/gains.hpp"
+
 namespace rotorforge::spec {
 
 namespace {
@@ -54,7 +56,20 @@ KeyInfo gain(KeyInfo k, double tmin, double tmax) {
   return k;
 }
 
+// Gain defaults come from the runtime's default_gains(), their one source.
+std::string yaml_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+std::string yaml_list(const double* v, int n) {
+  std::string s = "[";
+  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + yaml_number(v[i]);
+  return s + "]";
+}
+
 std::vector<KeyInfo> make_table() {
+  const ControllerGains<double> g0 = default_gains<double>();
   std::vector<KeyInfo> t;
   // vehicle: Table 1 case 1, and ERRATA's defaults for the values the paper leaves out.
   t.push_back(block("vehicle", "The nominal vehicle the controller is designed for (Table 1, case 1)"));
@@ -70,6 +85,9 @@ std::vector<KeyInfo> make_table() {
 
   t.push_back(block("plant", "The simulated plant"));
   t.push_back(str("plant.model", "design", "design|rigid_body", "design: eq. (9) corrected; rigid_body: keeps (2b) and (4) exactly"));
+  t.push_back(str("plant.actuators", "ideal", "ideal|clipped",
+                  "ideal: the plant gets the rotor speeds the law asks for, even a negative Omega^2 (the paper models "
+                  "no rotor limits); clipped: the commanded speeds, clipped to [0, Omega_max^2]"));
 
   t.push_back(block("simulation", "Integration and metric settings"));
   t.push_back(num("simulation.duration", "20.0", 0, 1e5, true, "s", "Length of a run when the scenario does not set one"));
@@ -83,23 +101,23 @@ std::vector<KeyInfo> make_table() {
 
   // controller: the gains of Section III with their metadata (also the tuner's bounds).
   t.push_back(block("controller", "Gains and settings of the backstepping sliding mode controller (Section III)"));
-  t.push_back(gain(list("controller.c", "[6.0, 6.0, 6.0]", 3, 0, 1e4, true, "1/s",
+  t.push_back(gain(list("controller.c", yaml_list(g0.c, 3), 3, 0, 1e4, true, "1/s",
                         "c1..c3, slopes of the attitude sliding surfaces s_i = de_i + c_i e_i (12), (17)"), 0.5, 40));
-  t.push_back(gain(list("controller.k", "[0.5, 0.5, 0.5]", 3, 0, 1e4, false, "rad/s^2",
+  t.push_back(gain(list("controller.k", yaml_list(g0.k, 3), 3, 0, 1e4, false, "rad/s^2",
                         "k1..k3, switching gains of (14), (17), (43)"), 0.01, 20));
-  t.push_back(gain(list("controller.rho", "[2.0, 4.0, 2.0, 4.0, 2.0, 4.0]", 6, 0, 1e4, true, "1/s",
+  t.push_back(gain(list("controller.rho", yaml_list(g0.rho, 6), 6, 0, 1e4, true, "1/s",
                         "rho1..rho6, backstepping gains of the position loop (20)-(40)"), 0.2, 30));
-  t.push_back(gain(list("controller.k_bs", "[6.0, 6.0, 6.0]", 3, 0, 1e4, true, "1/s",
+  t.push_back(gain(list("controller.k_bs", yaml_list(g0.k_bs, 3), 3, 0, 1e4, true, "1/s",
                         "Attitude gains of the standard backstepping controller (no switching term)"), 0.5, 40));
   t.push_back(str("controller.switching", "saturation", "sign|saturation|tanh",
                   "Switching function of the SMC: sign (as printed), sat(s/Phi) or tanh(s/Phi)"));
-  t.push_back(gain(num("controller.boundary_layer", "0.05", 0, 1e3, true, "rad/s", "Phi, boundary-layer width of sat and tanh"), 0.002, 2));
+  t.push_back(gain(num("controller.boundary_layer", yaml_number(g0.boundary_layer), 0, 1e3, true, "rad/s", "Phi, boundary-layer width of sat and tanh"), 0.002, 2));
   t.push_back(block("controller.command_filter", "Second-order filter giving the desired angles' derivatives"));
-  t.push_back(gain(num("controller.command_filter.frequency", "40.0", 0, 1e5, true, "rad/s", "Natural frequency omega_n"), 5, 200));
-  t.push_back(num("controller.command_filter.damping", "1.0", 0, 100, true, "", "Damping ratio zeta"));
+  t.push_back(gain(num("controller.command_filter.frequency", yaml_number(g0.filter_frequency), 0, 1e5, true, "rad/s", "Natural frequency omega_n"), 5, 200));
+  t.push_back(num("controller.command_filter.damping", yaml_number(g0.filter_damping), 0, 100, true, "", "Damping ratio zeta"));
   t.push_back(block("controller.control_filter", "First-order filter on U1..U3 (the paper's 8/(s+8), Fig. 5(b))"));
   t.push_back(boolean("controller.control_filter.enabled", "false", "Filter U1..U3 in every scenario (scenarios may also turn it on)"));
-  t.push_back(num("controller.control_filter.bandwidth", "8.0", 0, 1e5, true, "rad/s", "Pole of the filter"));
+  t.push_back(num("controller.control_filter.bandwidth", yaml_number(g0.control_filter_bandwidth), 0, 1e5, true, "rad/s", "Pole of the filter"));
   t.push_back(num("controller.sample_period", "0.001", 0, 1, true, "s", "Controller sample period (a multiple of simulation.step)"));
   t.push_back(num("controller.max_rotor_speed", "0", 0, 1e6, false, "rad/s", "Rotor speed limit Omega_max (0: none, as in the paper)"));
   t.push_back(num("controller.max_tilt", "1.2", 0, 1.57, true, "rad", "Limit on the desired roll and pitch"));

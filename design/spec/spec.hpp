@@ -64,6 +64,7 @@ struct Spec {
   std::string text;   // the YAML source, for hashing
   VehicleParams<double> vehicle{};
   model::PlantModel plant = model::PlantModel::kDesign;
+  bool ideal_actuators = true;  // plant.actuators: ideal | clipped
   SimulationSettings simulation;
   ControllerSettings controller;
   std::vector<sim::Scenario> scenarios;  // built-ins first, then the spec's (same name replaces)

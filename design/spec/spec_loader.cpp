@@ -265,6 +265,7 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   L.numbers("vehicle.translational_drag", v.translational_drag);
   v.gravity = L.number("vehicle.gravity");
   s.plant = L.text("plant.model") == "rigid_body" ? model::PlantModel::kRigidBody : model::PlantModel::kDesign;
+  s.ideal_actuators = L.text("plant.actuators") == "ideal";
 
   SimulationSettings& sim = s.simulation;
   sim.duration = L.number("simulation.duration");

@@ -114,7 +114,7 @@ std::vector<StageReport> run_nlopt_stages(TrackedObjective& objective, const Dec
     r.algorithm = plan.global_algorithm;
     nlopt::algorithm a = nlopt::GN_CRS2_LM;
     global_algorithm(plan.global_algorithm, a);
-    r.nlopt_name = nlopt::algorithm_name(a);
+    r.nlopt_name = nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a));
     const long allowance = have_local ? static_cast<long>(std::floor(plan.global_fraction * static_cast<double>(total)))
                                       : total;
     objective.begin_stage("global", allowance);
@@ -151,7 +151,7 @@ std::vector<StageReport> run_nlopt_stages(TrackedObjective& objective, const Dec
     r.algorithm = plan.local_algorithm;
     nlopt::algorithm a = nlopt::LN_BOBYQA;
     local_algorithm(plan.local_algorithm, a);
-    r.nlopt_name = nlopt::algorithm_name(a);
+    r.nlopt_name = nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a));
     objective.begin_stage("local", total);
     const long evals = total - objective.evaluations();
     if (evals < 1) {

@@ -1,0 +1,89 @@
+// A complete controller design: everything the generated header bakes in, and everything
+// needed to render it again (design.json is this struct, written by design_file.hpp).
+// The values are in double; the header converts them to its scalar type.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "runtime/controller.hpp"
+
+namespace rotorforge::codegen {
+
+// Metadata of one gain, copied from the spec key table (design/spec/key_table.hpp) when the
+// design is made, so that design.json and the header's comments carry it.
+struct GainMetadata {
+  std::vector<double> default_value;  // one entry for a scalar gain
+  double min = 0.0;
+  double max = 0.0;
+  bool min_exclusive = false;  // the range is (min, max] instead of [min, max]
+  std::string unit;
+  std::string meaning;
+};
+
+// A dense row-major matrix of the observer block.
+struct Matrix {
+  int rows = 0;
+  int cols = 0;
+  std::vector<double> data;  // rows * cols entries
+  double at(int r, int c) const { return data[static_cast<std::size_t>(r * cols + c)]; }
+};
+
+// The fault-estimation observer of Section IV, eq. (44)-(52): matrices of the model (44),
+// the LMI solution P, Y, F of (51), the gain L = P^-1 Y of (52), the learning rate Gamma of
+// (49), and the certificate the LMI layer computed for them.
+struct ObserverDesign {
+  std::string model;  // takeoff | takeoff-printed | custom (informational)
+  std::string law;    // adaptive (49) | fast
+  double sigma = 1.0;          // weight of the fast law [1/s]
+  double sample_period = 0.0;  // update period of the discrete observer [s]
+  Matrix A, B, C, E, P, Y, F, L, Gamma;
+  nlohmann::ordered_json certificate;  // object with at least "passed": bool
+  int state_size() const { return A.rows; }
+  int input_size() const { return B.cols; }
+  int output_size() const { return C.rows; }
+  int fault_size() const { return E.cols; }
+};
+
+struct SpecOrigin {
+  std::string file;        // as given, or "<built-in paper spec>"
+  std::uint64_t hash = 0;  // FNV-1a 64 of the spec text (fnv1a.hpp)
+};
+
+struct CodegenSettings {
+  std::string name_space;  // C++ namespace of the header
+  std::string scalar;      // "double" | "float"
+  std::string header;      // file name of the header
+};
+
+struct Design {
+  std::string tool_version;  // rotorforge version that made the design
+  SpecOrigin spec;
+  VehicleParams<double> vehicle{};
+  ControllerGains<double> gains{};
+  std::vector<GainMetadata> gain_metadata;  // one per gain_fields() entry, same order
+  AttitudeLaw law = AttitudeLaw::kSlidingMode;
+  Switching switching = Switching::kSaturation;
+  bool control_filter = false;
+  double sample_period = 1e-3;     // [s]
+  double max_rotor_speed = 0.0;    // [rad/s]; 0: no limit (as the spec's key)
+  double max_tilt = 1.2;           // [rad]
+  double min_vertical_acceleration = 0.981;  // [m/s^2]
+  std::optional<ObserverDesign> observer;
+  CodegenSettings codegen;
+
+  // The runtime configuration this design stands for (what the header's Controller runs).
+  ControllerConfig<double> controller_config() const noexcept;
+};
+
+const char* law_name(AttitudeLaw law) noexcept;        // sliding_mode | backstepping
+const char* switching_name(Switching s) noexcept;      // sign | saturation | tanh
+// false when the name is unknown.
+bool parse_law(const std::string& name, AttitudeLaw& out) noexcept;
+bool parse_switching(const std::string& name, Switching& out) noexcept;
+
+}  // namespace rotorforge::codegen

@@ -1,0 +1,47 @@
+#include "codegen/literals.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace rotorforge::codegen {
+
+namespace {
+
+// "2" -> "2.0"; "1e-05" and "0.5" are floating literals already.
+std::string as_floating(const char* printed) {
+  std::string s = printed;
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+void require_finite(double value, const char* what) {
+  if (!std::isfinite(value))
+    throw std::invalid_argument(std::string("cannot write a non-finite number as a ") + what + " literal");
+}
+
+}  // namespace
+
+std::string double_literal(double value) {
+  require_finite(value, "double");
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", value);
+  return as_floating(buf);
+}
+
+std::string float_literal(double value) {
+  require_finite(value, "float");
+  const float f = static_cast<float>(value);  // round to nearest
+  if (!std::isfinite(f)) throw std::invalid_argument("the number " + double_literal(value) + " overflows float");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
+  return as_floating(buf) + "f";
+}
+
+std::string scalar_literal(double value, ScalarType type) {
+  return type == ScalarType::kFloat ? float_literal(value) : double_literal(value);
+}
+
+const char* scalar_name(ScalarType type) noexcept { return type == ScalarType::kFloat ? "float" : "double"; }
+
+}  // namespace rotorforge::codegen

@@ -1,0 +1,93 @@
+#include "codegen/observer_block.hpp"
+
+namespace rotorforge::codegen {
+
+Json matrix_to_json(const Matrix& m) {
+  Json rows = Json::array();
+  for (int r = 0; r < m.rows; ++r) {
+    Json row = Json::array();
+    for (int c = 0; c < m.cols; ++c) row.push_back(m.at(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+Matrix matrix_from_json(const Json& v, const JsonFields& in, const std::string& field) {
+  if (!v.is_array() || v.empty()) in.fail(field, "expected a matrix as a non-empty list of rows");
+  Matrix m;
+  m.rows = static_cast<int>(v.size());
+  for (std::size_t r = 0; r < v.size(); ++r) {
+    const std::string row_name = JsonFields::element(field, r);
+    if (!v[r].is_array() || v[r].empty()) in.fail(row_name, "expected a row as a non-empty list of numbers");
+    if (r == 0) m.cols = static_cast<int>(v[r].size());
+    if (static_cast<int>(v[r].size()) != m.cols)
+      in.fail(row_name, "has " + std::to_string(v[r].size()) + " entries, the first row " + std::to_string(m.cols));
+    for (std::size_t c = 0; c < v[r].size(); ++c)
+      m.data.push_back(in.number_value(v[r][c], JsonFields::element(row_name, c)));
+  }
+  return m;
+}
+
+Json observer_to_json(const ObserverDesign& o) {
+  Json j = Json::object();
+  j["model"] = o.model;
+  j["law"] = o.law;
+  j["sigma"] = o.sigma;
+  j["sample_period"] = o.sample_period;
+  j["A"] = matrix_to_json(o.A);
+  j["B"] = matrix_to_json(o.B);
+  j["C"] = matrix_to_json(o.C);
+  j["E"] = matrix_to_json(o.E);
+  j["P"] = matrix_to_json(o.P);
+  j["Y"] = matrix_to_json(o.Y);
+  j["F"] = matrix_to_json(o.F);
+  j["L"] = matrix_to_json(o.L);
+  j["Gamma"] = matrix_to_json(o.Gamma);
+  j["certificate"] = o.certificate;
+  return j;
+}
+
+ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
+  in.only(block, {"model", "law", "sigma", "sample_period", "A", "B", "C", "E", "P", "Y", "F", "L", "Gamma",
+                  "certificate"},
+          path);
+  ObserverDesign o;
+  o.model = in.string(block, "model", path);
+  o.law = in.string(block, "law", path);
+  if (o.law != "adaptive" && o.law != "fast")
+    in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + o.law + "`");
+  o.sigma = in.number(block, "sigma", path);
+  if (!(o.sigma > 0)) in.fail(JsonFields::child(path, "sigma"), "must be positive");
+  o.sample_period = in.number(block, "sample_period", path);
+  if (!(o.sample_period > 0)) in.fail(JsonFields::child(path, "sample_period"), "must be positive");
+
+  auto read = [&](const char* key) {
+    return matrix_from_json(in.field(block, key, path), in, JsonFields::child(path, key));
+  };
+  o.A = read("A"); o.B = read("B"); o.C = read("C"); o.E = read("E");
+  o.P = read("P"); o.Y = read("Y"); o.F = read("F"); o.L = read("L"); o.Gamma = read("Gamma");
+
+  const int n = o.A.rows, m = o.B.cols, p = o.C.rows, r = o.E.cols;
+  auto shape = [&](const Matrix& x, const char* key, int rows, int cols, const char* why) {
+    if (x.rows != rows || x.cols != cols)
+      in.fail(JsonFields::child(path, key), "expected " + std::to_string(rows) + " x " + std::to_string(cols) +
+                                                " (" + why + "), got " + std::to_string(x.rows) + " x " +
+                                                std::to_string(x.cols));
+  };
+  shape(o.A, "A", n, n, "A is square");
+  shape(o.B, "B", n, m, "n x m, n the size of A");
+  shape(o.C, "C", p, n, "p x n");
+  shape(o.E, "E", n, r, "n x r");
+  shape(o.P, "P", n, n, "n x n, (51)");
+  shape(o.Y, "Y", n, p, "n x p, (51)");
+  shape(o.F, "F", r, p, "r x p, (51)");
+  shape(o.L, "L", n, p, "n x p, (52)");
+  shape(o.Gamma, "Gamma", r, r, "r x r, (49)");
+
+  const Json& cert = in.object(block, "certificate", path);
+  in.boolean(cert, "passed", JsonFields::child(path, "certificate"));
+  o.certificate = cert;
+  return o;
+}
+
+}  // namespace rotorforge::codegen

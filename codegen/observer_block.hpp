@@ -1,0 +1,21 @@
+// The `observer` block of design.json: the fault-estimation observer of Section IV with its
+// matrices (44), (51), (52), learning rate (49) and the LMI layer's certificate. Present only
+// when the design has an observer; the header then has a FaultObserver class.
+#pragma once
+
+#include "codegen/design.hpp"
+#include "codegen/json_fields.hpp"
+
+namespace rotorforge::codegen {
+
+Json observer_to_json(const ObserverDesign& o);
+
+// Strict: every field present, matrices rectangular with the sizes (44)-(52) imply
+// (A n x n, B n x m, C p x n, E n x r, P n x n, Y n x p, F r x p, L n x p, Gamma r x r),
+// the certificate an object with a boolean `passed`. `path` is the block's field name.
+ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path);
+
+Json matrix_to_json(const Matrix& m);
+Matrix matrix_from_json(const Json& v, const JsonFields& in, const std::string& field);
+
+}  // namespace rotorforge::codegen

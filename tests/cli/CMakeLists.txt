@@ -1,0 +1,7 @@
+add_executable(cli_tests cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_options(cli_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(cli_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>"
+                                             ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_tests rotorforge)
+gtest_discover_tests(cli_tests PROPERTIES TIMEOUT 300)

@@ -1,0 +1,71 @@
+// Runs the rotorforge executable as a user would, capturing exit code, stdout and stderr.
+#pragma once
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace rotorforge::testing {
+
+struct CliResult {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// args is a shell-quoted argument string.
+inline CliResult run_cli(const std::string& args) {
+  static int counter = 0;
+  const std::string base = "/tmp/rf-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const std::string cmd = std::string(ROTORFORGE_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const int status = std::system(cmd.c_str());
+  CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(base + ".out"), read_file(base + ".err")};
+  std::filesystem::remove(base + ".out");
+  std::filesystem::remove(base + ".err");
+  return r;
+}
+
+// A fresh, empty temporary folder, removed at the end of the test.
+class TempDir {
+ public:
+  TempDir() {
+    static int n = 0;
+    path_ = std::filesystem::temp_directory_path() /
+            ("rf-test-" + std::to_string(::getpid()) + "-" + std::to_string(n++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  const std::filesystem::path& path() const { return path_; }
+  std::string str() const { return path_.string(); }
+  std::filesystem::path write(const std::string& name, const std::string& content) const {
+    std::ofstream(path_ / name, std::ios::binary) << content;
+    return path_ / name;
+  }
+  // Names of the entries, sorted, to check that a failed command left the folder as it was.
+  std::string listing() const {
+    std::string s;
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(path_)) names.push_back(e.path().string());
+    std::sort(names.begin(), names.end());
+    for (const auto& n : names) s += n + "\n";
+    return s;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace rotorforge::testing

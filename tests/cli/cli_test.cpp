@@ -1,0 +1,103 @@
+// The CLI contract of ARCHITECTURE.md: files written, exit codes, errors naming file, line
+// and field, and no partial output after a failure.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace rotorforge::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Cli, SimulateOpenLoopWritesTheContractFiles) {
+  TempDir d;
+  const fs::path u = d.write("U.csv", "t,U1,U2,U3,U4\n0,0,0,0,9.81\n2,0,0,0,9.91\n");
+  const CliResult r = run_cli("simulate --scenario paper-I --controller openloop --inputs " + u.string() + " -o " +
+                              d.str() + "/out");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string trace = read_file(d.path() / "out/trace.csv");
+  EXPECT_EQ(trace.substr(0, trace.find('\n')),
+            "t,phi,dphi,theta,dtheta,psi,dpsi,x,dx,y,dy,z,dz,x_r,y_r,z_r,psi_r,U1,U2,U3,U4");
+  const auto m = nlohmann::json::parse(read_file(d.path() / "out/metrics.json"));
+  for (const char* key : {"scenario", "controller", "rms_position_error", "max_position_error", "rms_yaw_error",
+                          "final_position_error", "diverged", "window", "saturation_fraction"})
+    EXPECT_TRUE(m.contains(key)) << key;
+  EXPECT_EQ(m["controller"], "openloop");
+  EXPECT_EQ(m["window"][1], 20.0);
+  // U4 = g + 0.1 from t = 2 s: the vehicle climbs about 0.05 * 18^2 = 16 m, close to z_r(20) = 10 m.
+  EXPECT_GT(m["final_position_error"].get<double>(), 1.0);
+  EXPECT_FALSE(m["diverged"].get<bool>());
+}
+
+TEST(Cli, SpecPrintIsTheBuiltinSpec) {
+  const CliResult r = run_cli("spec --print");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, read_file(fs::path(ROTORFORGE_SOURCE_DIR) / "examples/paper.yaml"));
+}
+
+struct BadRun {
+  const char* name;
+  const char* spec;      // written to bad.yaml when not empty
+  const char* args;      // {spec} and {dir} are replaced
+  int code;
+  const char* message;   // expected in stderr
+};
+
+class BadInput : public ::testing::TestWithParam<BadRun> {};
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
+}
+
+TEST_P(BadInput, ExitsWithTheContractCodeAndLeavesTheFolderAsItWas) {
+  const BadRun& c = GetParam();
+  TempDir d;
+  d.write("keep.txt", "existing output\n");
+  const fs::path spec = d.write("bad.yaml", c.spec);
+  const std::string before = d.listing();
+  const std::string args = replace_all(replace_all(c.args, "{spec}", spec.string()), "{dir}", d.str());
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.code, c.code) << r.err;
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  EXPECT_EQ(d.listing(), before) << "the output folder changed";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Contract, BadInput,
+    ::testing::Values(
+        BadRun{"ZeroMass", "vehicle:\n  mass: 0\n", "simulate {spec} -o {dir}", 2, "bad.yaml:2: vehicle.mass"},
+        BadRun{"TypoKey", "vehicle:\n  inertia: [1, 1, 1]\n  mas: 2\n", "simulate {spec} -o {dir}", 2,
+               "did you mean `mass`"},
+        BadRun{"UnknownScenario", "", "simulate {spec} --scenario paper-IV -o {dir}", 2, "unknown scenario `paper-IV`"},
+        BadRun{"UnknownController", "", "simulate {spec} --controller pid -o {dir}", 2, "unknown controller `pid`"},
+        BadRun{"OpenLoopWithoutInputs", "", "simulate {spec} --controller openloop -o {dir}", 2, "--inputs"},
+        BadRun{"MissingInputs", "", "simulate {spec} --controller openloop --inputs {dir}/none.csv -o {dir}", 2,
+               "none.csv"},
+        BadRun{"UnreadableSpec", "", "simulate {dir}/missing.yaml -o {dir}", 2, "missing.yaml"},
+        BadRun{"NoOutput", "", "simulate {spec}", 2, "--output"},
+        BadRun{"OutputIsAFile", "", "simulate {spec} -o {dir}/keep.txt", 2, "not a folder"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, UnwritableOutputFolderIsExit2) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root can write anywhere";
+  TempDir d;
+  fs::create_directories(d.path() / "ro");
+  fs::permissions(d.path() / "ro", fs::perms::owner_read | fs::perms::owner_exec);
+  const CliResult r = run_cli("simulate -o " + d.str() + "/ro/out");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, FailedRunDoesNotCreateTheOutputFolder) {
+  TempDir d;
+  const CliResult r = run_cli("simulate --scenario nope -o " + d.str() + "/new");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_FALSE(fs::exists(d.path() / "new"));
+}
+
+}  // namespace
+}  // namespace rotorforge::testing

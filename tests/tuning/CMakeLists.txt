@@ -1,0 +1,21 @@
+# Tests of the tuning layer: the pieces on hand-made inputs, the tuner end to end on
+# scenarios of a few seconds, and the `rotorforge tune` command.
+add_executable(rotorforge_tuning_tests
+  thread_pool_test.cpp
+  decision_space_test.cpp
+  scenario_set_test.cpp
+  tuning_cost_test.cpp
+  finite_differences_test.cpp
+  tuner_test.cpp)
+target_link_libraries(rotorforge_tuning_tests PRIVATE rotorforge_tuning rotorforge_cli GTest::gtest_main)
+target_include_directories(rotorforge_tuning_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorforge_tuning_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_tuning_tests PROPERTIES TIMEOUT 120)
+
+add_executable(rotorforge_tune_command_tests tune_command_test.cpp)
+target_link_libraries(rotorforge_tune_command_tests PRIVATE rotorforge_spec nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(rotorforge_tune_command_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorforge_tune_command_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(rotorforge_tune_command_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>")
+add_dependencies(rotorforge_tune_command_tests rotorforge)
+gtest_discover_tests(rotorforge_tune_command_tests PROPERTIES TIMEOUT 120)

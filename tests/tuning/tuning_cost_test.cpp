@@ -1,0 +1,115 @@
+// The cost of a run and of the scenario set, on hand-made metrics (no simulation): the
+// terms add up as documented, a diverged run is penalised and graded by how early it
+// diverged, the tilt penalty is continuous at its limit, the aggregates combine as named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "design/common/errors.hpp"
+#include "design/tuning/tuning_cost.hpp"
+#include "tests/tuning/short_spec.hpp"
+
+namespace rotorforge::tuning {
+namespace {
+
+sim::Metrics flown(double ise, double itae = 0) {
+  sim::Metrics m;
+  m.scenario = "s";
+  m.integral_squared_error = ise;
+  m.itae = itae;
+  m.total_variation = {10, 20, 30, 40};
+  m.saturation_fraction = 0.25;
+  m.max_tilt = 0.3;
+  return m;
+}
+
+sim::Metrics diverged_at(double t) {
+  sim::Metrics m = flown(0.0);
+  m.divergence.diverged = true;
+  m.divergence.time = t;
+  m.divergence.reason = "position error beyond the bound";
+  return m;
+}
+
+TEST(TuningCost, TermsOfAStableRunAddUp) {
+  CostSettings s;
+  s.chattering_weight = 1e-3;
+  s.saturation_weight = 2.0;
+  const ScenarioCost c = scenario_cost(flown(0.5, 7.0), 20.0, s);
+  EXPECT_FALSE(c.diverged);
+  EXPECT_DOUBLE_EQ(c.tracking, 0.5);
+  EXPECT_DOUBLE_EQ(c.chattering, 1e-3 * 100);
+  EXPECT_DOUBLE_EQ(c.saturation, 0.5);
+  EXPECT_EQ(c.tilt, 0.0);
+  EXPECT_DOUBLE_EQ(c.cost, 0.5 + 0.1 + 0.5);
+  s.tracking = TrackingTerm::kItae;
+  EXPECT_DOUBLE_EQ(scenario_cost(flown(0.5, 7.0), 20.0, s).tracking, 7.0);
+}
+
+TEST(TuningCost, ADivergedRunCostsMoreThanThePenaltyAndMoreTheEarlierItDiverged) {
+  CostSettings s;
+  s.divergence_penalty = 1e4;
+  const double early = scenario_cost(diverged_at(0.5), 10.0, s).cost;
+  const double late = scenario_cost(diverged_at(9.0), 10.0, s).cost;
+  EXPECT_GT(early, late);
+  EXPECT_GE(late, s.divergence_penalty);
+  EXPECT_LE(early, 2 * s.divergence_penalty);
+  EXPECT_TRUE(std::isfinite(early));
+  const ScenarioCost c = scenario_cost(diverged_at(0.5), 10.0, s);
+  EXPECT_TRUE(c.diverged);
+  EXPECT_EQ(c.divergence_time, 0.5);
+  EXPECT_EQ(c.divergence_reason, "position error beyond the bound");
+  // Any diverged run costs more than a bad but bounded one.
+  EXPECT_GT(late, scenario_cost(flown(500.0), 10.0, s).cost);
+}
+
+TEST(TuningCost, NonFiniteMetricsCountAsDivergedNotAsNaN) {
+  CostSettings s;
+  const ScenarioCost c = scenario_cost(flown(NAN), 10.0, s);
+  EXPECT_TRUE(c.diverged);
+  EXPECT_TRUE(std::isfinite(c.cost));
+  EXPECT_GE(c.cost, s.divergence_penalty);
+}
+
+TEST(TuningCost, TiltPenaltyStartsAtTheLimitAndGrowsContinuously) {
+  CostSettings s;
+  s.tilt_limit = 0.8;
+  auto tilt_cost = [&](double tilt) {
+    sim::Metrics m = flown(0.0);
+    m.max_tilt = tilt;
+    return scenario_cost(m, 10.0, s).tilt;
+  };
+  EXPECT_EQ(tilt_cost(0.79), 0.0);
+  EXPECT_EQ(tilt_cost(0.8), 0.0);
+  EXPECT_LT(tilt_cost(0.8001), 1e-3);  // no jump at the limit
+  EXPECT_GT(tilt_cost(1.0), tilt_cost(0.9));
+  EXPECT_NEAR(tilt_cost(M_PI / 2), s.divergence_penalty, 1e-6);
+}
+
+TEST(TuningCost, AggregatesCombineTheRunsAsNamed) {
+  std::vector<ScenarioCost> runs(3);
+  runs[0].cost = 1;
+  runs[1].cost = 5;
+  runs[2].cost = 3;
+  EXPECT_DOUBLE_EQ(aggregate_cost(runs, Aggregate::kMean), 3.0);
+  EXPECT_DOUBLE_EQ(aggregate_cost(runs, Aggregate::kWorst), 5.0);
+  EXPECT_DOUBLE_EQ(aggregate_cost(runs, Aggregate::kMeanPlusWorst), 8.0);
+}
+
+TEST(TuningCost, SettingsComeFromTheSpecAndBadNamesAreInputErrors) {
+  spec::TuningSettings t = testing::short_spec("  cost: itae\n  aggregate: mean+worst\n  chattering_weight: 0.5\n").tuning;
+  const CostSettings s = cost_settings(t, "x.yaml");
+  EXPECT_EQ(s.tracking, TrackingTerm::kItae);
+  EXPECT_EQ(s.aggregate, Aggregate::kMeanPlusWorst);
+  EXPECT_EQ(s.chattering_weight, 0.5);
+  t.aggregate = "median";
+  try {
+    cost_settings(t, "x.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "tuning.aggregate");
+  }
+}
+
+}  // namespace
+}  // namespace rotorforge::tuning
