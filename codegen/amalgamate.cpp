@@ -38,7 +38,7 @@ ParsedHeader parse(const std::string& name, const std::string& text) {
   static const std::regex define(R"(#\s*define\s+([A-Za-z_][A-Za-z0-9_]*)\s*)");
   static const std::regex endif(R"(#\s*endif\s*(//.*)?)");
   static const std::regex std_include(R"(#\s*include\s*<([^>]+)>\s*(//.*)?)");
-  static const std::regex quoted_include(R"(#\s*include\s*"([^"]+)"\s*(//.*)?)");
+  static const std::regex quoted_include(R"re(#\s*include\s*"([^"]+)"\s*(//.*)?)re");
   static const std::regex any_include(R"(#\s*include\b.*)");
 
   ParsedHeader h;

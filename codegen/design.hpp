@@ -35,13 +35,14 @@ struct Matrix {
 
 // The fault-estimation observer of Section IV, eq. (44)-(52): matrices of the model (44),
 // the LMI solution P, Y, F of (51), the gain L = P^-1 Y of (52), the learning rate Gamma of
-// (49), and the certificate the LMI layer computed for them.
+// (49) with the fault-law gain Gamma F exactly as the LMI layer computed it (the runtime
+// FaultObserver is configured with it), and the certificate the LMI layer computed.
 struct ObserverDesign {
-  std::string model;  // takeoff | takeoff-printed | custom (informational)
+  std::string model;  // takeoff | takeoff-printed | custom (what y and u are)
   std::string law;    // adaptive (49) | fast
   double sigma = 1.0;          // weight of the fast law [1/s]
   double sample_period = 0.0;  // update period of the discrete observer [s]
-  Matrix A, B, C, E, P, Y, F, L, Gamma;
+  Matrix A, B, C, E, P, Y, F, L, Gamma, GammaF;
   nlohmann::ordered_json certificate;  // object with at least "passed": bool
   int state_size() const { return A.rows; }
   int input_size() const { return B.cols; }

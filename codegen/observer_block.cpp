@@ -1,5 +1,7 @@
 #include "codegen/observer_block.hpp"
 
+#include <cmath>
+
 namespace rotorforge::codegen {
 
 Json matrix_to_json(const Matrix& m) {
@@ -43,13 +45,14 @@ Json observer_to_json(const ObserverDesign& o) {
   j["F"] = matrix_to_json(o.F);
   j["L"] = matrix_to_json(o.L);
   j["Gamma"] = matrix_to_json(o.Gamma);
+  j["GammaF"] = matrix_to_json(o.GammaF);
   j["certificate"] = o.certificate;
   return j;
 }
 
 ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
   in.only(block, {"model", "law", "sigma", "sample_period", "A", "B", "C", "E", "P", "Y", "F", "L", "Gamma",
-                  "certificate"},
+                  "GammaF", "certificate"},
           path);
   ObserverDesign o;
   o.model = in.string(block, "model", path);
@@ -66,6 +69,7 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   };
   o.A = read("A"); o.B = read("B"); o.C = read("C"); o.E = read("E");
   o.P = read("P"); o.Y = read("Y"); o.F = read("F"); o.L = read("L"); o.Gamma = read("Gamma");
+  o.GammaF = read("GammaF");
 
   const int n = o.A.rows, m = o.B.cols, p = o.C.rows, r = o.E.cols;
   auto shape = [&](const Matrix& x, const char* key, int rows, int cols, const char* why) {
@@ -83,6 +87,20 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   shape(o.F, "F", r, p, "r x p, (51)");
   shape(o.L, "L", n, p, "n x p, (52)");
   shape(o.Gamma, "Gamma", r, r, "r x r, (49)");
+  shape(o.GammaF, "GammaF", r, p, "r x p, Gamma F of (49)");
+  // GammaF is stored (not recomputed) so that the header runs the very numbers the design
+  // tool simulated; it must still be Gamma F.
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < p; ++j) {
+      double s = 0.0, scale = 0.0;
+      for (int k = 0; k < r; ++k) {
+        s += o.Gamma.at(i, k) * o.F.at(k, j);
+        scale += std::fabs(o.Gamma.at(i, k) * o.F.at(k, j));
+      }
+      if (std::fabs(s - o.GammaF.at(i, j)) > 1e-12 * scale)
+        in.fail(JsonFields::element(JsonFields::child(path, "GammaF"), static_cast<std::size_t>(i)),
+                "is not the product Gamma F");
+    }
 
   const Json& cert = in.object(block, "certificate", path);
   in.boolean(cert, "passed", JsonFields::child(path, "certificate"));

@@ -11,7 +11,8 @@ namespace rotorforge::codegen {
 Json observer_to_json(const ObserverDesign& o);
 
 // Strict: every field present, matrices rectangular with the sizes (44)-(52) imply
-// (A n x n, B n x m, C p x n, E n x r, P n x n, Y n x p, F r x p, L n x p, Gamma r x r),
+// (A n x n, B n x m, C p x n, E n x r, P n x n, Y n x p, F r x p, L n x p, Gamma r x r,
+// GammaF r x p and equal to Gamma F),
 // the certificate an object with a boolean `passed`. `path` is the block's field name.
 ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path);
 

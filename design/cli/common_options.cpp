@@ -5,6 +5,8 @@
 
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
+#include "design/lmi/design_observer.hpp"
+#include "design/lmi/observer_yaml.hpp"
 #include "design/spec/key_table.hpp"
 
 namespace rotorforge::cli {
@@ -73,11 +75,41 @@ model::PlantModel parse_plant(const std::string& name) {
   throw InputError("", 0, "--plant", "unknown plant `" + name + "`; expected design or rigid_body");
 }
 
+runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law) {
+  observer::ObserverProblem p = observer::observer_problem_from_yaml(s.observer, s.file);
+  if (!observer_law.empty()) p.law = *observer::law_from_name(observer_law);
+  if (p.A.rows() != 2 || p.B.cols() != 1 || p.C.rows() != 2 || p.E.cols() != 1)
+    throw InputError(s.file, s.observer_line, "observer",
+                     "the fault scenarios fly the take-off observer of (58)-(60): 2 states, 1 input, 2 outputs, "
+                     "1 fault; this observer has other sizes");
+  const observer::ObserverDesign d = observer::design_observer(p);
+  const Eigen::MatrixXd gf = d.gamma_f();
+  runs::TakeoffObserverGains g;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      g.A[i * 2 + j] = p.A(i, j);
+      g.C[i * 2 + j] = p.C(i, j);
+      g.L[i * 2 + j] = d.L(i, j);
+    }
+    g.B[i] = p.B(i, 0);
+    g.E[i] = p.E(i, 0);
+    g.gamma_f[i] = gf(0, i);
+  }
+  g.sigma = p.sigma;
+  g.law = p.law == observer::Law::fast ? FaultLaw::kFast : FaultLaw::kAdaptive;
+  return g;
+}
+
 sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,
                                         const runs::RunOptions& ro, const std::string& observer_law) {
   if (!observer_law.empty() && observer_law != "adaptive" && observer_law != "fast")
     throw InputError("", 0, "--observer-law", "expected adaptive or fast, got `" + observer_law + "`");
-  return runs::run_scenario(s, sc, ro);
+  if (sc.fault.kind == sim::FaultSpec::Kind::kNone || ro.controller == runs::ControllerKind::kOpenLoop)
+    return runs::run_scenario(s, sc, ro);
+  const runs::TakeoffObserverGains gains = takeoff_observer(s, observer_law);
+  runs::RunOptions with = ro;
+  with.observer = &gains;
+  return runs::run_scenario(s, sc, with);
 }
 
 }  // namespace rotorforge::cli

@@ -17,6 +17,10 @@ void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::st
 
 model::PlantModel parse_plant(const std::string& name);
 
+// Designs the spec's observer (LMI + certificate) as the take-off observer the fault
+// scenarios fly; law overridable ("" = the spec's). NoSolution when the LMI has no answer.
+runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law);
+
 // Runs a scenario; scenarios with a thrust fault fly with the fault observer of the spec's
 // observer block (law overridable by observer_law, "" = the spec's).
 sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,

@@ -91,6 +91,7 @@ AffineExpr operator+(AffineExpr a, const AffineExpr& b) { return a += b; }
 AffineExpr operator-(AffineExpr a, const AffineExpr& b) { return a -= b; }
 AffineExpr operator-(AffineExpr a) { return a *= -1.0; }
 AffineExpr operator*(double s, AffineExpr e) { return e *= s; }
+AffineExpr operator*(AffineExpr e, double s) { return e *= s; }
 
 AffineExpr operator*(const Eigen::MatrixXd& left, const AffineExpr& e) {
   if (left.cols() != e.rows())

@@ -86,6 +86,7 @@ AffineExpr operator+(AffineExpr a, const AffineExpr& b);
 AffineExpr operator-(AffineExpr a, const AffineExpr& b);
 AffineExpr operator-(AffineExpr a);
 AffineExpr operator*(double s, AffineExpr e);
+AffineExpr operator*(AffineExpr e, double s);
 AffineExpr operator*(const Eigen::MatrixXd& left, const AffineExpr& e);
 AffineExpr operator*(const AffineExpr& e, const Eigen::MatrixXd& right);
 

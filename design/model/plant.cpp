@@ -6,7 +6,12 @@
 namespace rotorforge::model {
 
 const char* to_string(PlantModel m) noexcept {
-  return m == PlantModel::kDesign ? "design" : "rigid_body";
+  switch (m) {
+    case PlantModel::kDesign: return "design";
+    case PlantModel::kRigidBody: return "rigid_body";
+    case PlantModel::kVerticalTakeoff: return "vertical_takeoff";
+  }
+  return "?";
 }
 
 Plant::Plant(const VehicleParams<double>& params, PlantModel model) noexcept
@@ -22,8 +27,15 @@ void Plant::derivative(const State& x, const PlantInput& in, State& dx) const no
   const double varpi = Mixer<double>::gyro_speed(in.rotor_speed_squared);
   if (model_ == PlantModel::kDesign) {
     design_derivative(x, u, varpi, dx);
-  } else {
+  } else if (model_ == PlantModel::kRigidBody) {
     rigid_body_derivative(x, u, varpi, dx);
+  } else {
+    // (58): only the vertical channel moves.
+    dx.fill(0.0);
+    dx[kZ] = x[kDZ];
+    dx[kDZ] = u[3] - coeff_.gravity - coeff_.a[11] * x[kDZ];
+    dx[kDZ] += in.acceleration_disturbance[5];
+    return;
   }
   const double* d = in.acceleration_disturbance;
   dx[kDPhi] += d[0];

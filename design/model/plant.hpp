@@ -15,7 +15,10 @@ namespace rotorforge::model {
 
 using State = std::array<double, kStateSize>;
 
-enum class PlantModel { kDesign, kRigidBody };
+// kDesign: eq. (9) corrected; kRigidBody: (2b) and (4) exactly; kVerticalTakeoff: the
+// take-off model (58) of Section V.B, z'' = U4 - g - (d_z/m) z' with every other state frozen
+// (roll and pitch held at zero, C_x1 = C_x3 = 1, ERRATA item 12's corrected A).
+enum class PlantModel { kDesign, kRigidBody, kVerticalTakeoff };
 
 const char* to_string(PlantModel m) noexcept;
 

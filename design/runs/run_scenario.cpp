@@ -44,7 +44,8 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& 
 
 sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains<double>& gains,
                                    const sim::Scenario& scenario, const RunOptions& opt) {
-  const sim::SimulationOptions so = simulation_options(spec, opt);
+  sim::SimulationOptions so = simulation_options(spec, opt);
+  if (scenario.plant) so.plant = *scenario.plant;
   if (opt.controller == ControllerKind::kOpenLoop) {
     if (!opt.inputs || opt.inputs->empty())
       throw InputError("", 0, "--inputs", "the openloop controller needs --inputs U.csv");
@@ -55,6 +56,12 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains
       opt.controller == ControllerKind::kBsmc ? AttitudeLaw::kSlidingMode : AttitudeLaw::kBackstepping;
   ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
   cfg.gains = gains;
+  if (opt.observer) {
+    ObservedController ctrl(cfg, *opt.observer, scenario.fault_compensation);
+    if (!ctrl.configured())
+      throw InputError(spec.file, spec.observer_line, "observer", "the designed observer could not be configured");
+    return sim::simulate(scenario, spec.vehicle, ctrl, so);
+  }
   Controller<double> ctrl(cfg);
   return sim::simulate(scenario, spec.vehicle, ctrl, so);
 }

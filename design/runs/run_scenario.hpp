@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "design/runs/observed_controller.hpp"
 #include "design/sim/input_replay.hpp"
 #include "design/sim/simulator.hpp"
 #include "design/spec/spec.hpp"
@@ -22,6 +23,8 @@ struct RunOptions {
   model::PlantModel plant = model::PlantModel::kDesign;
   bool record_trace = true;
   const std::vector<sim::InputSample>* inputs = nullptr;  // for kOpenLoop
+  // When set, the controller flies with this fault observer (scenarios with a fault).
+  const TakeoffObserverGains* observer = nullptr;
 };
 
 sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptions& opt);

@@ -63,12 +63,33 @@ std::vector<Scenario> make_builtins() {
     s.noise.enabled = true;
     v.push_back(s);
   }
-  v.push_back(climb("climb-step-fault",
-                    "Take-off to 5 m and hover on the full plant, thrust fault of Fig. 9",
-                    FaultSpec::paper_steps()));
-  v.push_back(climb("climb-sine-fault",
-                    "Take-off to 5 m and hover on the full plant, thrust fault 1.5 sin t",
-                    FaultSpec::paper_sine()));
+  // Section V.B on the linear take-off model (58)-(60), then on the full plant, starting
+  // off the vertical (0.5 m, -0.5 m, yaw 0.2 rad) so that the attitude loop works too.
+  const std::vector<std::pair<std::string, FaultSpec>> faults = {
+      {"step", FaultSpec::paper_steps()}, {"sine", FaultSpec::paper_sine()}};
+  for (const auto& [kind, fault] : faults) {
+    const std::string what = kind == "step" ? "thrust fault of Fig. 9 (1, 1.5 from 7 s, 0.5 after 20 s)"
+                                            : "thrust fault 1.5 sin t (Fig. 10)";
+    Scenario t = climb(("takeoff-" + kind + "-fault").c_str(),
+                       ("Vertical take-off to 5 m on the linear model (58)-(60), " + what).c_str(), fault);
+    t.plant = model::PlantModel::kVerticalTakeoff;
+    v.push_back(t);
+    Scenario c = climb(("climb-" + kind + "-fault").c_str(),
+                       ("Take-off to 5 m and hover on the full plant from (0.5, -0.5, 0) m, yaw 0.2 rad, " + what).c_str(),
+                       fault);
+    c.initial_state[kX] = 0.5;
+    c.initial_state[kY] = -0.5;
+    c.initial_state[kPsi] = 0.2;
+    v.push_back(c);
+  }
+  // Fault-tolerant variants: the observer's estimate is subtracted in U4.
+  for (const char* base : {"takeoff-step-fault", "takeoff-sine-fault", "climb-step-fault", "climb-sine-fault"}) {
+    Scenario s = *find_scenario(v, base);
+    s.name += "-ftc";
+    s.description += "; fault compensated with the observer's estimate";
+    s.fault_compensation = true;
+    v.push_back(s);
+  }
   return v;
 }
 

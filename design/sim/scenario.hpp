@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,13 +28,18 @@ struct Scenario {
   FaultSpec fault;                         // on the thrust channel
   bool control_filter = false;             // the paper's 8/(s+8) on U1..U3 (Fig. 5(b))
   bool fault_compensation = false;         // subtract the observer's estimate in U4
+  // A scenario that needs a particular plant model (the linear take-off of Section V.B)
+  // names it here; otherwise the spec's or the command line's plant is flown.
+  std::optional<model::PlantModel> plant;
 
   // The plant's own parameters.
   VehicleParams<double> plant_params(const VehicleParams<double>& nominal) const noexcept;
 };
 
 // The built-in scenarios, by name: paper-I, paper-I-offset, paper-II, paper-II-filtered,
-// paper-III, climb-step-fault, climb-sine-fault.
+// paper-III; takeoff-step-fault, takeoff-sine-fault (the linear take-off model (58)-(60));
+// climb-step-fault, climb-sine-fault (the same faults on the full plant); and the "-ftc"
+// variants of the four fault scenarios, which subtract the observer's estimate in U4.
 const std::vector<Scenario>& builtin_scenarios();
 // nullptr when no scenario has that name.
 const Scenario* find_scenario(const std::vector<Scenario>& list, const std::string& name) noexcept;

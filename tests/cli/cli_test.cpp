@@ -47,6 +47,8 @@ struct BadRun {
   const char* message;   // expected in stderr
 };
 
+void PrintTo(const BadRun& c, std::ostream* os) { *os << c.name; }
+
 class BadInput : public ::testing::TestWithParam<BadRun> {};
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {

@@ -80,6 +80,8 @@ struct BadCase {
   const char* says;
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.field; }
+
 class BadSpec : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadSpec, IsRejectedNamingKeyAndLine) {

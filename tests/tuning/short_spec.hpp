@@ -1,17 +1,20 @@
 // A tuning spec small enough for unit tests: scenarios of 3 s (metrics window [0.5, 3] s),
 // scenario III shortened too (the Monte Carlo draws start from it), a slow start for the
 // position loop (rho = 0.5, inside the tuning bounds) so that tuning has something to find,
-// and small budgets.
+// and small budgets. Tests change the `tuning:` block by giving its keys again (two-space
+// indented YAML lines); those replace the defaults below.
 #pragma once
 
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "design/spec/spec.hpp"
 
 namespace rotorforge::testing {
 
-inline std::string short_spec_yaml(const std::string& tuning_extra = "", const std::string& top_extra = "") {
-  return R"(simulation:
+inline std::string short_spec_yaml(const std::string& tuning_overrides = "") {
+  YAML::Node root = YAML::Load(R"(simulation:
   duration: 3.0
   window: [0.5, 3.0]
 controller:
@@ -32,11 +35,18 @@ tuning:
   budget: 40
   threads: 1
   ipopt_iterations: 2
-)" + tuning_extra + top_extra;
+)");
+  if (!tuning_overrides.empty()) {
+    const YAML::Node extra = YAML::Load("tuning:\n" + tuning_overrides);
+    for (const auto& kv : extra["tuning"]) root["tuning"][kv.first.Scalar()] = kv.second;
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
 }
 
-inline spec::Spec short_spec(const std::string& tuning_extra = "", const std::string& top_extra = "") {
-  return spec::load_spec_text(short_spec_yaml(tuning_extra, top_extra), "short.yaml");
+inline spec::Spec short_spec(const std::string& tuning_overrides = "") {
+  return spec::load_spec_text(short_spec_yaml(tuning_overrides), "short.yaml");
 }
 
 }  // namespace rotorforge::testing

@@ -98,9 +98,15 @@ TEST(Tuner, EveryAlgorithmRunsWithinTheBudgetAndNamesItsStopReason) {
                                            "MAXEVAL_REACHED", "MAXTIME_REACHED", "ROUNDOFF_LIMITED"};
       EXPECT_EQ(names.count(st.stop_reason), 1u) << st.stage << ": " << st.stop_reason;
     }
-    if (global == "crs2") EXPECT_EQ(r.stages[0].nlopt_name, "GN_CRS2_LM");
-    if (global == "mlsl") EXPECT_EQ(r.stages[0].nlopt_name, "G_MLSL_LDS");
-    if (global == "direct") EXPECT_EQ(r.stages[0].evaluations, 29) << "no local stage: the global one gets the rest";
+    if (global == "crs2") {
+      EXPECT_EQ(r.stages[0].nlopt_name, "GN_CRS2_LM");
+    }
+    if (global == "mlsl") {
+      EXPECT_EQ(r.stages[0].nlopt_name, "G_MLSL_LDS");
+    }
+    if (global == "direct") {
+      EXPECT_EQ(r.stages[0].evaluations, 29) << "no local stage: the global one gets the rest";
+    }
     EXPECT_LE(r.final.cost, r.start.cost);
   }
 }
@@ -108,7 +114,7 @@ TEST(Tuner, EveryAlgorithmRunsWithinTheBudgetAndNamesItsStopReason) {
 TEST(Tuner, TheSameSeedGivesIdenticalGainsJsonWithOneAndWithTwoThreads) {
   std::vector<nlohmann::json> runs;
   for (int threads : {1, 1, 2, 2}) {
-    spec::Spec s = short_spec("  budget: 30\n  monte_carlo: 2\n  seed: 11\n");
+    spec::Spec s = short_spec("  budget: 30\n  monte_carlo: 2\n  seed: 11\n  parameters: [k, rho]\n");
     s.tuning.threads = threads;
     const TuningResult r = tune(s);
     EXPECT_EQ(r.threads, threads);
@@ -119,7 +125,7 @@ TEST(Tuner, TheSameSeedGivesIdenticalGainsJsonWithOneAndWithTwoThreads) {
   // And the thread count changes nothing but the field that records it.
   EXPECT_EQ(without(runs[0], {"threads"}).dump(), without(runs[2], {"threads"}).dump());
   // A different seed is a different search (and different Monte Carlo plants).
-  spec::Spec other = short_spec("  budget: 30\n  monte_carlo: 2\n  seed: 12\n");
+  spec::Spec other = short_spec("  budget: 30\n  monte_carlo: 2\n  seed: 12\n  parameters: [k, rho]\n");
   EXPECT_NE(without(gains_json(tune(other), other), {"wall_time_s"}).dump(), runs[0].dump());
 }
 

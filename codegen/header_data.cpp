@@ -1,0 +1,211 @@
+#include "codegen/header_data.hpp"
+
+#include <cctype>
+
+#include "codegen/fnv1a.hpp"
+#include "codegen/gain_fields.hpp"
+#include "design/spec/key_table.hpp"
+
+namespace rotorforge::codegen {
+
+namespace {
+
+// "m [kg]" from the key table's meaning and unit of a spec key.
+std::string key_comment(const std::string& key_path) {
+  const spec::KeyInfo* k = spec::find_key(key_path);
+  if (!k) return "";
+  return k->unit.empty() ? k->meaning : k->meaning + " [" + k->unit + "]";
+}
+
+Json line(const std::string& lhs, const std::string& rhs, const std::string& comment) {
+  Json l = Json::object();
+  l["lhs"] = lhs;
+  l["rhs"] = rhs;
+  l["has_comment"] = !comment.empty();
+  l["comment"] = comment;
+  return l;
+}
+
+Json group(const std::string& title, Json lines) {
+  Json g = Json::object();
+  g["title"] = title;
+  g["lines"] = std::move(lines);
+  return g;
+}
+
+std::string doc_list(const double* v, std::size_t n) {
+  if (n == 1) return doc_number(v[0]);
+  std::string s = "[";
+  for (std::size_t i = 0; i < n; ++i) s += (i ? ", " : "") + doc_number(v[i]);
+  return s + "]";
+}
+
+std::string range_text(const GainMetadata& m) {
+  return std::string(m.min_exclusive ? "(" : "[") + doc_number(m.min) + ", " + doc_number(m.max) + "]";
+}
+
+Json vehicle_group(const VehicleParams<double>& v, ScalarType t) {
+  Json lines = Json::array();
+  auto scalar = [&](const char* member, double x) {
+    lines.push_back(line(std::string("vehicle.") + member, scalar_literal(x, t), key_comment(std::string("vehicle.") + member)));
+  };
+  auto triple = [&](const char* member, const double (&x)[3]) {
+    for (int i = 0; i < 3; ++i)
+      lines.push_back(line(std::string("vehicle.") + member + "[" + std::to_string(i) + "]", scalar_literal(x[i], t),
+                           i == 0 ? key_comment(std::string("vehicle.") + member) : ""));
+  };
+  scalar("mass", v.mass);
+  scalar("arm_length", v.arm_length);
+  scalar("thrust_coefficient", v.thrust_coefficient);
+  scalar("drag_torque_coefficient", v.drag_torque_coefficient);
+  triple("inertia", v.inertia);
+  scalar("rotor_inertia", v.rotor_inertia);
+  triple("rotational_drag", v.rotational_drag);
+  triple("translational_drag", v.translational_drag);
+  scalar("gravity", v.gravity);
+  return group("Vehicle the controller is designed for (runtime/vehicle.hpp, Table 1)", lines);
+}
+
+const char* switching_enum(Switching s) {
+  switch (s) {
+    case Switching::kSign: return "rotorforge::Switching::kSign";
+    case Switching::kSaturation: return "rotorforge::Switching::kSaturation";
+    case Switching::kTanh: return "rotorforge::Switching::kTanh";
+  }
+  return "";
+}
+
+Json settings_group(const Design& d, ScalarType t) {
+  Json lines = Json::array();
+  lines.push_back(line("switching", switching_enum(d.switching), key_comment("controller.switching")));
+  lines.push_back(line("law",
+                       d.law == AttitudeLaw::kBackstepping ? "rotorforge::AttitudeLaw::kBackstepping"
+                                                           : "rotorforge::AttitudeLaw::kSlidingMode",
+                       d.law == AttitudeLaw::kBackstepping ? "standard backstepping attitude law"
+                                                           : "sliding-mode attitude law (43)"));
+  lines.push_back(line("control_filter", d.control_filter ? "true" : "false", key_comment("controller.control_filter.enabled")));
+  lines.push_back(line("sample_period", scalar_literal(d.sample_period, t), key_comment("controller.sample_period")));
+  lines.push_back(line("max_rotor_speed",
+                       d.max_rotor_speed > 0 ? scalar_literal(d.max_rotor_speed, t)
+                                             : std::string("std::numeric_limits<Scalar>::infinity()"),
+                       key_comment("controller.max_rotor_speed")));
+  lines.push_back(line("max_tilt", scalar_literal(d.max_tilt, t), key_comment("controller.max_tilt")));
+  lines.push_back(line("min_vertical_acceleration", scalar_literal(d.min_vertical_acceleration, t),
+                       key_comment("controller.min_vertical_acceleration")));
+  return group("Settings (runtime/controller.hpp)", lines);
+}
+
+}  // namespace
+
+std::string doc_number(double x) { return Json(x).dump(); }
+
+std::string include_guard(const std::string& name_space, const std::string& header) {
+  std::string h;
+  for (char c : header) h += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
+  return "ROTORFORGE_GENERATED_" + name_space + "_" + h;
+}
+
+Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& runtime,
+                            const std::vector<StatusBit>& status_bits, const std::string& observer_class) {
+  Json j = Json::object();
+  j["header"] = d.codegen.header;
+  j["namespace"] = d.codegen.name_space;
+  j["scalar"] = scalar_name(t);
+  j["tool_version"] = d.tool_version;
+  j["spec_hash"] = hash_hex(d.spec.hash);
+  j["spec_hash_algorithm"] = kSpecHashAlgorithm;
+  j["law_text"] = d.law == AttitudeLaw::kBackstepping ? "standard backstepping (no switching term)"
+                                                       : std::string("sliding mode (43), ") + switching_name(d.switching) +
+                                                             " switching";
+  j["has_observer"] = d.observer.has_value();
+  j["sample_period"] = scalar_literal(d.sample_period, t);
+  j["sample_period_text"] = doc_number(d.sample_period);
+  j["guard"] = include_guard(d.codegen.name_space, d.codegen.header);
+  j["runtime_code"] = runtime.code;
+  j["observer_class"] = observer_class;
+
+  Json includes = Json::array();
+  for (const std::string& h : runtime.std_includes) includes.push_back(Json{{"name", h}});
+  j["std_includes"] = includes;
+
+  Json bits = Json::array();
+  for (const StatusBit& b : status_bits) {
+    Json doc = Json::array();
+    for (const std::string& l : b.doc) doc.push_back(Json{{"line", l}});
+    bits.push_back(Json{{"name", b.name}, {"value", b.value}, {"doc", doc}});
+  }
+  j["status_bits"] = bits;
+
+  Json gains = Json::array();
+  Json groups = Json::array();
+  groups.push_back(vehicle_group(d.vehicle, t));
+  ControllerGains<double> g = d.gains;
+  const auto& fields = gain_fields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const GainField& f = fields[i];
+    const GainMetadata& m = d.gain_metadata.at(i);
+    const double* v = f.values(g);
+    Json doc = Json::object();
+    doc["name"] = f.name;
+    doc["value"] = doc_list(v, static_cast<std::size_t>(f.size));
+    doc["unit"] = m.unit.empty() ? "-" : m.unit;
+    doc["meaning"] = m.meaning;
+    doc["default"] = doc_list(m.default_value.data(), m.default_value.size());
+    doc["range"] = range_text(m);
+    gains.push_back(doc);
+    Json lines = Json::array();
+    for (int k = 0; k < f.size; ++k)
+      lines.push_back(line("gains." + f.member + (f.size > 1 ? "[" + std::to_string(k) + "]" : ""),
+                           scalar_literal(v[k], t), ""));
+    groups.push_back(group(f.name + " [" + (m.unit.empty() ? "-" : m.unit) + "]: " + m.meaning, lines));
+  }
+  groups.push_back(settings_group(d, t));
+  j["gains"] = gains;
+  j["config_groups"] = groups;
+  return j;
+}
+
+Json fault_observer_data(const ObserverDesign& o, ScalarType t) {
+  Json j = Json::object();
+  j["model"] = o.model;
+  j["law_text"] = o.law == "fast" ? "fast (PI): df^/dt = -Gamma F (de_y/dt + sigma e_y)"
+                                  : "adaptive (49): df^/dt = -Gamma F e_y";
+  j["law_enum"] = o.law == "fast" ? "rotorforge::FaultLaw::kFast" : "rotorforge::FaultLaw::kAdaptive";
+  j["n"] = std::to_string(o.state_size());
+  j["m"] = std::to_string(o.input_size());
+  j["p"] = std::to_string(o.output_size());
+  j["r"] = std::to_string(o.fault_size());
+  j["sample_period"] = scalar_literal(o.sample_period, t);
+  j["sigma"] = scalar_literal(o.sigma, t);
+  const bool passed = o.certificate.at("passed").get<bool>();
+  j["certificate_text"] = passed ? "passed" : "FAILED";
+  j["io_text"] = (o.model == "takeoff" || o.model == "takeoff-printed")
+                     ? "Take-off model (58)-(60): y = [z, dz] [m, m/s], u = U4 - g [m/s^2], f the thrust fault [m/s^2]."
+                     : "y: the measured outputs of model (44), u: its inputs, f: the faults.";
+  struct Named { const char* name; const char* title; const Matrix* m; };
+  const Named mats[] = {{"kA", "A of (44)", &o.A},
+                        {"kB", "B of (44)", &o.B},
+                        {"kC", "C of (44)", &o.C},
+                        {"kE", "E of (44), the fault distribution", &o.E},
+                        {"kL", "L = P^-1 Y of (52)", &o.L},
+                        {"kGammaF", "Gamma F of the fault law (49)", &o.GammaF}};
+  Json list = Json::array();
+  for (const Named& n : mats) {
+    Json rows = Json::array();
+    for (int r = 0; r < n.m->rows; ++r) {
+      std::string entries;
+      for (int c = 0; c < n.m->cols; ++c) entries += (c ? ", " : "") + scalar_literal(n.m->at(r, c), t);
+      entries += ",";
+      rows.push_back(Json{{"entries", entries}});
+    }
+    list.push_back(Json{{"name", n.name},
+                        {"title", std::string(n.title) + ", " + std::to_string(n.m->rows) + " x " +
+                                      std::to_string(n.m->cols)},
+                        {"size", std::to_string(n.m->rows * n.m->cols)},
+                        {"rows", rows}});
+  }
+  j["matrices"] = list;
+  return j;
+}
+
+}  // namespace rotorforge::codegen

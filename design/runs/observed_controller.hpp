@@ -1,0 +1,54 @@
+// The controller flying with the fault-estimation observer of Section IV on the take-off
+// model (58)-(60): y = [z, dz], u = U4 - g, E = [0; 1] (ERRATA item 13). The observer runs
+// at the controller's sample period on what the vehicle measures; with compensation on, the
+// controller subtracts the estimate in U4 (fault-tolerant take-off, the paper's future work).
+// The estimate used at t_k is the one of t_(k-1): the observer's update at t_k needs the
+// input applied from t_k on, which is what the controller is computing.
+#pragma once
+
+#include <array>
+
+#include "runtime/controller.hpp"
+#include "runtime/fault_observer.hpp"
+
+namespace rotorforge::runs {
+
+// The designed observer, in the runtime's row-major arrays (2 states, 1 input, 2 outputs,
+// 1 fault).
+struct TakeoffObserverGains {
+  std::array<double, 4> A, C, L;
+  std::array<double, 2> B, E, gamma_f;
+  double sigma = 1.0;
+  FaultLaw law = FaultLaw::kAdaptive;
+};
+
+class ObservedController {
+ public:
+  ObservedController(const ControllerConfig<double>& config, const TakeoffObserverGains& g, bool compensate)
+      : ctrl_(config), compensate_(compensate), gravity_(config.vehicle.gravity) {
+    configured_ = observer_.configure(g.A.data(), g.B.data(), g.C.data(), g.E.data(), g.L.data(), g.gamma_f.data(),
+                                      g.sigma, config.sample_period, g.law);
+  }
+  bool configured() const noexcept { return configured_; }
+
+  Command<double> update(const double (&x)[12], const Reference<double>& r) noexcept {
+    if (compensate_) ctrl_.set_thrust_fault_estimate(estimate_);
+    const Command<double> cmd = ctrl_.update(x, r);
+    const double y[2] = {x[kZ], x[kDZ]};
+    const double u[1] = {cmd.u[3] - gravity_};
+    observer_.update(y, u);
+    estimate_ = observer_.fault_estimate()[0];
+    return cmd;
+  }
+  double fault_estimate() const noexcept { return estimate_; }
+
+ private:
+  Controller<double> ctrl_;
+  FaultObserver<double, 2, 1, 2, 1> observer_;
+  bool compensate_;
+  bool configured_ = false;
+  double gravity_;
+  double estimate_ = 0.0;
+};
+
+}  // namespace rotorforge::runs

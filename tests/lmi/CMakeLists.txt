@@ -1,0 +1,14 @@
+# The LMI layer, the certificate, the observer design, its JSON/YAML, and the lmi command's
+# functions (design/cli/lmi_command.cpp is compiled in here; the CLI executable links it too).
+add_executable(rotorforge_lmi_tests
+  lmi_layer_test.cpp
+  certificate_test.cpp
+  design_observer_test.cpp
+  observer_json_test.cpp
+  observer_yaml_test.cpp
+  lmi_command_test.cpp
+  ${PROJECT_SOURCE_DIR}/design/cli/lmi_command.cpp
+)
+target_link_libraries(rotorforge_lmi_tests PRIVATE rotorforge_lmi GTest::gtest_main)
+target_compile_options(rotorforge_lmi_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_lmi_tests)

@@ -1,0 +1,177 @@
+// The LMI layer: expressions, reduction to standard form, the CSDP backend and its statuses.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "design/lmi/affine_expr.hpp"
+#include "design/lmi/problem.hpp"
+#include "design/lmi/solve.hpp"
+
+namespace rotorforge::lmi {
+namespace {
+
+Eigen::MatrixXd one(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
+
+TEST(AffineExpr, EvaluatesProductsTransposesHeAndBlocksLikeEigen) {
+  Problem p;
+  const MatrixVar X = p.symmetric(3, "X");
+  const MatrixVar Y = p.full(3, 2, "Y");
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Random(3, 3), B = Eigen::MatrixXd::Random(2, 3);
+  const AffineExpr e = lmi::block({{He(A * AffineExpr(X)), AffineExpr(Y) * B * 2.0 + AffineExpr(A)},
+                                   {AffineExpr(Y).transpose(), AffineExpr::zeros(2, 3)}});
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(p.scalar_count());
+  Eigen::MatrixXd xv = Eigen::MatrixXd::Zero(3, 3), yv(3, 2);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) xv(i, j) = x(X.index(i, j));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 2; ++j) yv(i, j) = x(Y.index(i, j));
+  Eigen::MatrixXd expected(5, 6);
+  expected << A * xv + (A * xv).transpose(), yv * B * 2.0 + A, yv.transpose(), Eigen::MatrixXd::Zero(2, 3);
+  EXPECT_LT((e.value(x) - expected).norm(), 1e-12);
+  EXPECT_EQ(p.scalar_count(), 6 + 6);  // symmetric 3x3 has 6 unknowns
+  EXPECT_EQ(X.index(0, 2), X.index(2, 0));
+}
+
+TEST(AffineExpr, TraceAndScaledScalar) {
+  Problem p;
+  const MatrixVar X = p.symmetric(2, "X");
+  const MatrixVar t = p.scalar("t");
+  Eigen::VectorXd x(4);
+  x << 1.0, 2.0, 3.0, -0.5;  // X = [[1, 2], [2, 3]], t = -0.5
+  EXPECT_DOUBLE_EQ(trace(AffineExpr(X)).value(x)(0, 0), 4.0);
+  EXPECT_LT((scaled(AffineExpr(t), Eigen::Matrix2d::Identity()).value(x) + 0.5 * Eigen::Matrix2d::Identity()).norm(), 0.0 + 1e-15);
+}
+
+TEST(AffineExpr, RejectsMisuse) {
+  Problem p;
+  const MatrixVar Y = p.full(2, 3, "Y");
+  EXPECT_THROW(AffineExpr(Y) + AffineExpr::zeros(3, 2), std::invalid_argument);
+  EXPECT_THROW(p.add(AffineExpr(Y) < 0.0, "not square"), std::invalid_argument);
+  const MatrixVar Z = p.full(2, 2, "Z");
+  EXPECT_THROW(p.add(AffineExpr(Z) < 0.0, "not symmetric"), std::invalid_argument);
+  EXPECT_THROW((void)(AffineExpr(Z) < 1.0), std::invalid_argument);
+}
+
+TEST(Solve, SmallestTWithAPositiveSemidefiniteMatrix) {
+  // min t s.t. [[t, 1], [1, t]] >= 0: t = 1.
+  Problem p;
+  const MatrixVar t = p.scalar("t");
+  Eigen::Matrix2d j;
+  j << 0.0, 1.0, 1.0, 0.0;
+  p.add(scaled(AffineExpr(t), Eigen::Matrix2d::Identity()) + AffineExpr(Eigen::MatrixXd(j)) >= 0.0, "psd");
+  p.minimise(AffineExpr(t));
+  const Solution s = solve(p);
+  ASSERT_EQ(s.status, Status::success);
+  EXPECT_NEAR(s.objective, 1.0, 1e-6);
+}
+
+TEST(Solve, LargestEigenvalueAsAnSdp) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Random(4, 4);
+  m = (m + m.transpose()).eval();
+  Problem p;
+  const MatrixVar t = p.scalar("t");
+  p.add(scaled(AffineExpr(t), Eigen::MatrixXd::Identity(4, 4)) - AffineExpr(m) >= 0.0, "bound");
+  p.minimise(AffineExpr(t));
+  const Solution s = solve(p);
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.objective, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().maxCoeff(), 1e-6);
+}
+
+TEST(Solve, EqualitiesAreEliminatedAndHold) {
+  // min trace(X) s.t. X >= 0, X(0,1) = 1, X(0,0) = 2X(1,1): X = [[sqrt2, 1], [1, 1/sqrt2]].
+  Problem p;
+  const MatrixVar X = p.symmetric(2, "X");
+  const Eigen::MatrixXd e0 = Eigen::Vector2d(1, 0), e1 = Eigen::Vector2d(0, 1);
+  const AffineExpr x = AffineExpr(X);
+  p.add(x >= 0.0, "psd");
+  p.add(e0.transpose() * x * e1 == AffineExpr(one(1.0)), "offdiag");
+  p.add(e0.transpose() * x * e0 == 2.0 * (e1.transpose() * x * e1), "ratio");
+  p.minimise(trace(x));
+  const Solution s = solve(p);
+  ASSERT_TRUE(s.ok());
+  const Eigen::MatrixXd v = s.value(X);
+  EXPECT_NEAR(v(0, 1), 1.0, 1e-9);
+  EXPECT_NEAR(v(0, 0), 2.0 * v(1, 1), 1e-9);
+  EXPECT_NEAR(s.objective, std::sqrt(2.0) + 1.0 / std::sqrt(2.0), 1e-6);
+}
+
+TEST(Solve, StrictConstraintsKeepTheirMargin) {
+  Problem p;
+  const MatrixVar x = p.scalar("x");
+  p.add(AffineExpr(x) < 0.0, "negative");
+  p.maximise(AffineExpr(x));
+  SolveOptions o;
+  o.strict_margin = 1e-3;
+  const Solution s = solve(p, o);
+  ASSERT_TRUE(s.ok());
+  EXPECT_NEAR(s.objective, -1e-3, 1e-7);
+}
+
+TEST(Solve, InfeasibleLmisAreReportedAsDualInfeasible) {
+  Problem p;
+  const MatrixVar x = p.scalar("x");
+  p.add(AffineExpr(x) >= AffineExpr(one(1.0)), "above");
+  p.add(AffineExpr(x) <= AffineExpr(one(-1.0)), "below");
+  const Solution s = solve(p);
+  EXPECT_EQ(s.status, Status::dual_infeasible);
+  EXPECT_EQ(status_name(s.status), "dual infeasible");
+  EXPECT_FALSE(s.ok());
+}
+
+TEST(Solve, UnboundedObjectiveIsReportedAsPrimalInfeasible) {
+  Problem p;
+  const MatrixVar x = p.scalar("x");
+  p.add(AffineExpr(x) <= AffineExpr(one(1.0)), "below");
+  p.minimise(AffineExpr(x));
+  EXPECT_EQ(solve(p).status, Status::primal_infeasible);
+}
+
+TEST(Solve, DecidedWithoutTheSolverWhenNothingIsLeftToChoose) {
+  Problem p;
+  const MatrixVar x = p.scalar("x");
+  const MatrixVar y = p.scalar("y");
+  p.add(AffineExpr(x) == AffineExpr(one(1.0)), "fix");
+  p.add(AffineExpr(x) == AffineExpr(one(2.0)), "contradict");
+  EXPECT_EQ(solve(p).status, Status::inconsistent_equalities);
+
+  Problem q;
+  const MatrixVar u = q.scalar("u");
+  q.add(AffineExpr(u) == AffineExpr(one(-1.0)), "fix");
+  q.add(AffineExpr(u) >= 0.0, "sign");
+  EXPECT_EQ(solve(q).status, Status::dual_infeasible);
+
+  Problem r;
+  const MatrixVar v = r.scalar("v");
+  r.add(AffineExpr(v) >= 0.0, "sign");
+  r.minimise(AffineExpr(v) + AffineExpr(r.scalar("free")));
+  EXPECT_EQ(solve(r).status, Status::unbounded_direction);
+  (void)y;
+}
+
+TEST(Solve, PrintsNothing) {
+  Problem p;
+  const MatrixVar X = p.symmetric(3, "X");
+  p.add(AffineExpr(X) >= AffineExpr::identity(3), "psd");
+  p.minimise(trace(AffineExpr(X)));
+  ::testing::internal::CaptureStdout();
+  const Solution s = solve(p);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+  EXPECT_TRUE(s.ok());
+}
+
+TEST(SolverStatus, NamesEveryCsdpCode) {
+  EXPECT_EQ(status_from_csdp(0), Status::success);
+  EXPECT_EQ(status_from_csdp(1), Status::primal_infeasible);
+  EXPECT_EQ(status_from_csdp(2), Status::dual_infeasible);
+  EXPECT_EQ(status_from_csdp(3), Status::partial);
+  EXPECT_EQ(status_from_csdp(4), Status::max_iterations);
+  EXPECT_EQ(status_from_csdp(9), Status::not_finite);
+  EXPECT_EQ(status_from_csdp(42), Status::other_failure);
+  EXPECT_TRUE(has_solution(Status::partial));
+  EXPECT_FALSE(has_solution(Status::max_iterations));
+  EXPECT_EQ(status_name(Status::partial), "partial success");
+  EXPECT_EQ(status_name(Status::stuck_primal), "stuck at edge of primal feasibility");
+}
+
+}  // namespace
+}  // namespace rotorforge::lmi
