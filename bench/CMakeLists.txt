@@ -5,8 +5,9 @@ target_include_directories(rotorforge_bench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorforge_bench_common PUBLIC rotorforge_runs)
 target_compile_options(rotorforge_bench_common PRIVATE ${ROTORFORGE_WARNINGS})
 
+# Every program counts heap allocations (allocation_counter.cpp replaces operator new).
 function(rotorforge_bench name)
-  add_executable(${name} ${ARGN})
+  add_executable(${name} ${ARGN} allocation_counter.cpp)
   target_link_libraries(${name} PRIVATE rotorforge_bench_common benchmark::benchmark)
   target_compile_options(${name} PRIVATE ${ROTORFORGE_WARNINGS})
   list(APPEND ROTORFORGE_BENCH_TARGETS ${name})
@@ -15,6 +16,18 @@ endfunction()
 
 rotorforge_bench(bench_controller bench_controller.cpp)
 rotorforge_bench(bench_plant bench_plant.cpp)
+
+# The paper's controller as the user ships it: headers generated at build time from the
+# built-in spec (examples/paper.yaml) by the rotorforge tool, in double and in float.
+if(TARGET rotorforge AND TARGET rotorforge_codegen AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake)
+  rotorforge_generate_controller(bench_paper_double SPEC ${PROJECT_SOURCE_DIR}/examples/paper.yaml
+                                 NAMESPACE bench_paper_double SCALAR double)
+  rotorforge_generate_controller(bench_paper_float SPEC ${PROJECT_SOURCE_DIR}/examples/paper.yaml
+                                 NAMESPACE bench_paper_float SCALAR float)
+  target_link_libraries(bench_controller PRIVATE bench_paper_double bench_paper_float)
+  target_compile_definitions(bench_controller PRIVATE ROTORFORGE_BENCH_GENERATED_HEADER=1)
+endif()
 rotorforge_bench(bench_simulation bench_simulation.cpp)
 
 if(TARGET rotorforge_tuning)

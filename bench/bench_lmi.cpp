@@ -1,9 +1,11 @@
 // The observer design of Section IV with its certificate (observer::design_observer: the
 // structural checks, the LMI (51) through the CSDP backend, the Eigen-only certificate):
-//   lmi51/<problem>      (51) alone (feasibility), the LMI bench/compare times cvxopt on
-//   default/<problem>    the built-in default objective: decay-rate bisection inside the
-//                        disk and sector pole region, one solve per bisection step
-//   lmi51/random/<n>     (51) on random detectable systems, n = 2 ... 24, fixed seeds
+//   lmi51/<problem>           (51) alone (feasibility)
+//   lmi51_min_gain/<problem>  (51) with decay rate 1/s, minimising the bound on ||Y||: the
+//                             SDP bench/compare times cvxopt on (observer_problems.hpp)
+//   default/<problem>         the built-in default objective: decay-rate bisection inside
+//                             the disk and sector pole region, one solve per step
+//   lmi51_min_gain/random/<n> on random detectable systems, n = 2 ... 24, fixed seeds
 // Counters: solver_calls, and certified (1 when the certificate passed; a failure throws).
 #include <benchmark/benchmark.h>
 
@@ -33,10 +35,12 @@ void register_all() {
   };
   add("lmi51/takeoff", lmi51_only(takeoff_observer()));
   add("lmi51/hover12", lmi51_only(hover_observer()));
+  add("lmi51_min_gain/takeoff", lmi51_min_gain(takeoff_observer()));
+  add("lmi51_min_gain/hover12", lmi51_min_gain(hover_observer()));
   add("default/takeoff", takeoff_observer());
   add("default/hover12", hover_observer());
   for (int n : random_series_sizes())
-    add("lmi51/random/" + std::to_string(n), random_observer(n, random_series_seed(n)));
+    add("lmi51_min_gain/random/" + std::to_string(n), random_observer(n, random_series_seed(n)));
 }
 
 }  // namespace

@@ -4,13 +4,14 @@
 //   closed_loop_duration/<s>     the same flight lasting 5, 10, 20, 40 and 80 s: the cost
 //                                should be linear in the duration (no per-run setup cost
 //                                worth the name, no growth per step)
-// Counters: steps_per_second (controller+RK4 steps; target >= 3 million on one core) and
-// the run's RMS position error over [5, 20] s, which bench/compare checks its Python port
-// against.
+// Counters: steps_per_second (controller+RK4 steps; target >= 3 million on one core), the
+// run's RMS position error over [5, 20] s (bench/compare checks its Python port against it),
+// and allocations_per_run: the run's setup only, so the same for every duration.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "bench/allocation_counter.hpp"
 #include "bench/paper_setup.hpp"
 #include "design/runs/run_scenario.hpp"
 
@@ -24,6 +25,7 @@ void fly(benchmark::State& state, const sim::Scenario& sc) {
   const spec::Spec& spec = paper_spec();
   const double steps = std::round(sc.duration / spec.simulation.step);
   double rms = 0;
+  const long allocations_before = allocations();
   for (auto _ : state) {
     sim::SimulationResult r = runs::run_scenario(spec, sc, opt);
     rms = r.metrics.rms_position_error;
@@ -32,6 +34,8 @@ void fly(benchmark::State& state, const sim::Scenario& sc) {
   state.counters["steps_per_second"] =
       benchmark::Counter(steps * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rms_position_error_m"] = rms;
+  state.counters["allocations_per_run"] =
+      static_cast<double>(allocations() - allocations_before) / static_cast<double>(state.iterations());
 }
 
 void BM_ClosedLoopPaperI(benchmark::State& state) { fly(state, paper_scenario("paper-I")); }

@@ -25,9 +25,9 @@ void BM_TuningEvaluation(benchmark::State& state) {
   const std::vector<double> x0 = space.encode(spec.controller.gains);
   double cost_value = 0;
   for (auto _ : state) {
-    const tuning::PointResult r = ev.evaluate(x0);
+    tuning::PointResult r = ev.evaluate(x0);
+    benchmark::DoNotOptimize(r);
     cost_value = r.cost;
-    benchmark::DoNotOptimize(cost_value);
   }
   state.counters["scenarios"] = static_cast<double>(scenarios.size());
   state.counters["cost"] = cost_value;

@@ -4,7 +4,8 @@
 //                              metrics window and paper-I duration, and the RMS position
 //                              error rotorforge's own run of paper-I gives
 //   OUT_DIR/lmi_problems.json  the observer problems of bench_lmi (observer_problems.hpp)
-//                              with the strict margin design_observer solves (51) with
+//                              with the strict margin design_observer solves (51) with,
+//                              posed with the min_gain objective
 // Usage: export_bench_inputs OUT_DIR
 #include <cmath>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "bench/observer_problems.hpp"
 #include "bench/paper_setup.hpp"
+#include "design/lmi/builtin_models.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/runs/run_scenario.hpp"
 
@@ -94,6 +96,8 @@ json lmi_problems() {
   json j;
   j["strict_margin"] = observer::DesignOptions{}.strict_margin;
   j["normalisation"] = "P >= I";
+  j["objective"] = "min_gain: minimise t with [[t I, Y], [Y^T, t I]] >= 0";
+  j["decay_rate"] = observer::kDefaultDecayRate;
   json list = json::array();
   list.push_back(problem("takeoff", bench::takeoff_observer()));
   list.push_back(problem("hover12", bench::hover_observer()));

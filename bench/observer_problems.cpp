@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "design/lmi/builtin_models.hpp"
 #include "runtime/vehicle.hpp"
@@ -13,6 +14,13 @@ observer::ObserverProblem lmi51_only(observer::ObserverProblem p) {
   p.objective = observer::Objective{};
   p.objective.kind = observer::ObjectiveKind::feasibility;
   p.objective.decay_rate = 0.0;
+  return p;
+}
+
+observer::ObserverProblem lmi51_min_gain(observer::ObserverProblem p) {
+  p = lmi51_only(std::move(p));
+  p.objective.kind = observer::ObjectiveKind::min_gain;
+  p.objective.decay_rate = observer::kDefaultDecayRate;
   return p;
 }
 
@@ -70,7 +78,7 @@ observer::ObserverProblem random_observer(int n, std::uint64_t seed) {
   p.Gamma = observer::kDefaultGamma * Eigen::MatrixXd::Identity(1, 1);
   p.sigma = observer::kDefaultSigma;
   p.law = observer::Law::adaptive;
-  return lmi51_only(p);
+  return lmi51_min_gain(p);
 }
 
 const std::vector<int>& random_series_sizes() {

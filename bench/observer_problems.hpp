@@ -8,6 +8,14 @@
 //              from fixed seeds; with p > r a generic system has no invariant zeros and is
 //              observable, so (51) is feasible (the structural checks and the certificate
 //              confirm it for every draw)
+// Two ways of posing (51) are timed. Feasibility alone is what the design needs; but Y enters
+// (51) only through He(Y C), so the part of Y with Y C + C^T Y^T = 0 (e.g. the skew part when
+// C = I) is free, and a general-purpose SDP solver such as cvxopt refuses the problem
+// ("Rank([G; A]) < n"). The min_gain objective (minimise t with ||Y|| <= t) pins every entry
+// of Y; it needs the least decay rate as well (He(P A - Y C) + 2 alpha P < 0), without which
+// the minimum sits where (51) holds only by the strict margin and the certificate rightly
+// refuses the answer. That form, with the built-in alpha = 1/s, is what both solvers are
+// compared on.
 #pragma once
 
 #include <cstdint>
@@ -18,9 +26,11 @@
 
 namespace rotorforge::bench {
 
-// (51) alone: the feasibility objective, no decay rate, no pole region. This is the LMI
-// both rotorforge and cvxopt are timed on.
+// (51) alone: the feasibility objective, no decay rate, no pole region.
 observer::ObserverProblem lmi51_only(observer::ObserverProblem p);
+// (51) with the min_gain objective and the built-in least decay rate, no pole region: the
+// LMI rotorforge and cvxopt are both timed on.
+observer::ObserverProblem lmi51_min_gain(observer::ObserverProblem p);
 
 observer::ObserverProblem takeoff_observer();  // with the built-in default objective
 observer::ObserverProblem hover_observer();    // with the built-in default objective

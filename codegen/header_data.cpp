@@ -4,6 +4,7 @@
 
 #include "codegen/fnv1a.hpp"
 #include "codegen/gain_fields.hpp"
+#include "design/common/version.hpp"
 #include "design/spec/key_table.hpp"
 
 namespace rotorforge::codegen {
@@ -76,22 +77,20 @@ const char* switching_enum(Switching s) {
 }
 
 Json settings_group(const Design& d, ScalarType t) {
+  const bool bs = d.law == AttitudeLaw::kBackstepping;
   Json lines = Json::array();
-  lines.push_back(line("switching", switching_enum(d.switching), key_comment("controller.switching")));
-  lines.push_back(line("law",
-                       d.law == AttitudeLaw::kBackstepping ? "rotorforge::AttitudeLaw::kBackstepping"
-                                                           : "rotorforge::AttitudeLaw::kSlidingMode",
-                       d.law == AttitudeLaw::kBackstepping ? "standard backstepping attitude law"
-                                                           : "sliding-mode attitude law (43)"));
-  lines.push_back(line("control_filter", d.control_filter ? "true" : "false", key_comment("controller.control_filter.enabled")));
-  lines.push_back(line("sample_period", scalar_literal(d.sample_period, t), key_comment("controller.sample_period")));
+  lines.push_back(line("switching", switching_enum(d.switching), "sw(s) of (43): sign, sat(s/Phi) or tanh(s/Phi)"));
+  lines.push_back(line("law", bs ? "rotorforge::AttitudeLaw::kBackstepping" : "rotorforge::AttitudeLaw::kSlidingMode",
+                       bs ? "standard backstepping attitude law" : "sliding-mode attitude law (43)"));
+  lines.push_back(line("control_filter", d.control_filter ? "true" : "false", "b/(s+b) on U1..U3 (Fig. 5(b))"));
+  lines.push_back(line("sample_period", scalar_literal(d.sample_period, t), "h [s]"));
   lines.push_back(line("max_rotor_speed",
                        d.max_rotor_speed > 0 ? scalar_literal(d.max_rotor_speed, t)
                                              : std::string("std::numeric_limits<Scalar>::infinity()"),
-                       key_comment("controller.max_rotor_speed")));
-  lines.push_back(line("max_tilt", scalar_literal(d.max_tilt, t), key_comment("controller.max_tilt")));
+                       d.max_rotor_speed > 0 ? "Omega_max [rad/s]" : "Omega_max [rad/s]: no limit"));
+  lines.push_back(line("max_tilt", scalar_literal(d.max_tilt, t), "limit on |phi_d| and |theta_d| [rad]"));
   lines.push_back(line("min_vertical_acceleration", scalar_literal(d.min_vertical_acceleration, t),
-                       key_comment("controller.min_vertical_acceleration")));
+                       "lower limit on v6 (ERRATA 11) [m/s^2]"));
   return group("Settings (runtime/controller.hpp)", lines);
 }
 
@@ -112,6 +111,7 @@ Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& r
   j["namespace"] = d.codegen.name_space;
   j["scalar"] = scalar_name(t);
   j["tool_version"] = d.tool_version;
+  j["generator_version"] = kVersion;
   j["spec_hash"] = hash_hex(d.spec.hash);
   j["spec_hash_algorithm"] = kSpecHashAlgorithm;
   j["law_text"] = d.law == AttitudeLaw::kBackstepping ? "standard backstepping (no switching term)"

@@ -43,7 +43,8 @@ enum class FaultLaw : std::uint8_t { kAdaptive = 0, kFast = 1 };
 
 template <class T, int N, int M, int P, int R>
 class FaultObserver {
-  static_assert(N > 0 && M > 0 && P > 0 && R > 0, "FaultObserver: every dimension must be positive");
+  static_assert(N > 0 && M > 0 && P > 0 && R > 0,
+                "FaultObserver: every dimension must be positive");
 
  public:
   static constexpr int kStates = N;
@@ -263,14 +264,14 @@ class FaultObserver {
     first_ = true;
   }
 
-  T d_[K][K];      // D: the RK4 step's increment map
-  T g_[K][W];      // G: its map of the held input and the sample y_k
-  T h_[K][P];      // H: its map of the measurement's change y_k - y_k-1
+  T d_[K][K];  // D: the RK4 step's increment map
+  T g_[K][W];  // G: its map of the held input and the sample y_k
+  T h_[K][P];  // H: its map of the measurement's change y_k - y_k-1
   T c_[P][N];
-  T kp_[R][P];     // proportional gain of the fault law (0 for (49))
-  T z_[K];         // [x^; phi] at the next sample time
-  T f_init_[R];    // f^ requested at the first update after reset
-  T y_prev_[P];    // y_k-1
+  T kp_[R][P];   // proportional gain of the fault law (0 for (49))
+  T z_[K];       // [x^; phi] at the next sample time
+  T f_init_[R];  // f^ requested at the first update after reset
+  T y_prev_[P];  // y_k-1
   T x_out_[N];
   T f_out_[R];
   T dt_;

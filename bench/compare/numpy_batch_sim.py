@@ -6,7 +6,9 @@ scenarios II and III, as the tuner's draws); the controller believes the nominal
 Draw 0 is the nominal vehicle, whose final state must agree with the plain Python loop's.
 
 Usage: numpy_batch_sim.py PAPER_CASE.json PLAIN.json OUT.json [--batch N] [--duration S]
-       [--repeats R] [--seed S]"""
+       [--repeats R] [--seed S]
+Times are CPU time of this process (time.process_time), as Google Benchmark's figures are
+CPU time of the benchmark thread: on a shared machine wall time measures the neighbours."""
 
 import argparse
 import json
@@ -177,9 +179,9 @@ def main():
     times, x, steps = [], None, 0
     with np.errstate(all="ignore"):
         for _ in range(args.repeats):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             x, steps = simulate(case, scale, args.duration)
-            times.append(time.perf_counter() - t0)
+            times.append(time.process_time() - t0)
     per_vehicle_step = statistics.median(times) / (steps * args.batch)
     agree = None
     if abs(plain["timing_duration_s"] - args.duration) < 1e-12:

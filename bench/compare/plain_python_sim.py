@@ -8,7 +8,9 @@ every step, RMS position error over the metrics window at the control instants.
 
 Usage: plain_python_sim.py PAPER_CASE.json OUT.json [--timing-duration S] [--repeats N]
 Prints the RMS error of the 20 s run next to rotorforge's and the time per step of short
-runs (the timed ones; the long run is the faithfulness check)."""
+runs (the timed ones; the long run is the faithfulness check).
+Times are CPU time of this process (time.process_time), as Google Benchmark's figures are
+CPU time of the benchmark thread: on a shared machine wall time measures the neighbours."""
 
 import argparse
 import json
@@ -285,17 +287,17 @@ def main():
     args = ap.parse_args()
     case = json.load(open(args.paper_case))
 
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     rms, _, steps_full = simulate(case, case["simulation"]["duration"])
-    full_s = time.perf_counter() - t0
+    full_s = time.process_time() - t0
     ref = case["rotorforge_paper_I"]["rms_position_error"]
 
     times = []
     final = None
     for _ in range(args.repeats):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         _, final, steps = simulate(case, args.timing_duration)
-        times.append(time.perf_counter() - t0)
+        times.append(time.process_time() - t0)
     per_step = statistics.median(times) / steps
     out = {"rms_position_error": rms, "rotorforge_rms_position_error": ref,
            "relative_difference": abs(rms - ref) / ref,

@@ -31,7 +31,8 @@ void print_margins(std::ostream& out, const observer::Certificate& c) {
   out << std::setprecision(4) << "  margins: min eig(P) " << c.min_eig_P << ", max eig of (51) "
       << c.lyapunov_max_eig << ", ||E^T P - F C||/||P|| " << c.equality_residual
       << ", spectral abscissa of A - L C " << c.spectral_abscissa << "\n  poles of A - L C:";
-  for (std::size_t i = 0; i < c.poles.size(); ++i) out << (i ? ", " : " ") << format_pole(c.poles[i]);
+  for (std::size_t i = 0; i < c.poles.size(); ++i)
+    out << (i ? ", " : " ") << format_pole(c.poles[i]);
   out << "\n";
 }
 
@@ -47,7 +48,8 @@ void print_verdict(std::ostream& out, const observer::Certificate& c) {
 void write_atomically(const fs::path& dir, const std::string& name, const std::string& text) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string(), 0, "-o", "cannot create the output directory: " + ec.message());
+  if (ec)
+    throw InputError(dir.string(), 0, "-o", "cannot create the output directory: " + ec.message());
   const fs::path target = dir / name;
   const fs::path tmp = dir / ("." + name + ".tmp." + std::to_string(::getpid()));
   {
@@ -69,21 +71,24 @@ void write_atomically(const fs::path& dir, const std::string& name, const std::s
 
 }  // namespace
 
-int run_lmi_design(const observer::ObserverProblem& problem, const std::string& out_dir, bool json_stdout) {
+int run_lmi_design(const observer::ObserverProblem& problem, const std::string& out_dir,
+                   bool json_stdout) {
   observer::ObserverDesign d;
   try {
     d = observer::design_observer(problem);
   } catch (const NoSolution& e) {
-    std::cerr << "rotorforge lmi: no observer for model " << problem.model << ": " << e.what() << "\n";
+    std::cerr << "rotorforge lmi: no observer for model " << problem.model << ": " << e.what()
+              << "\n";
     return 1;
   }
   const std::string text = observer::design_to_json(d).dump(2) + "\n";
   write_atomically(out_dir, "observer.json", text);
   std::cerr << std::setprecision(6) << "rotorforge lmi: model " << d.problem.model << ", law "
             << observer::law_name(d.problem.law) << ", objective "
-            << observer::objective_name(d.problem.objective.kind) << " = " << d.objective_value << "\n"
-            << std::setprecision(3) << "  solved in " << d.solve_seconds * 1e3 << " ms (" << d.solver_calls
-            << " CSDP call" << (d.solver_calls == 1 ? "" : "s") << ")\n";
+            << observer::objective_name(d.problem.objective.kind) << " = " << d.objective_value
+            << "\n"
+            << std::setprecision(3) << "  solved in " << d.solve_seconds * 1e3 << " ms ("
+            << d.solver_calls << " CSDP call" << (d.solver_calls == 1 ? "" : "s") << ")\n";
   print_margins(std::cerr, d.certificate);
   print_verdict(std::cerr, d.certificate);
   std::cerr << "  wrote " << (fs::path(out_dir) / "observer.json").string() << "\n";
@@ -94,8 +99,9 @@ int run_lmi_design(const observer::ObserverProblem& problem, const std::string& 
 int run_lmi_check(const std::string& json_file, bool json_stdout) {
   const observer::CheckInput in = observer::read_check_input(json_file);
   const observer::Certificate c = observer::certify(in.problem, in.gains, in.objective_value);
-  std::cerr << "rotorforge lmi --check " << json_file << " (law " << observer::law_name(in.problem.law)
-            << ", objective " << observer::objective_name(in.problem.objective.kind) << ")\n";
+  std::cerr << "rotorforge lmi --check " << json_file << " (law "
+            << observer::law_name(in.problem.law) << ", objective "
+            << observer::objective_name(in.problem.objective.kind) << ")\n";
   if (std::isfinite(c.min_eig_P)) print_margins(std::cerr, c);
   print_verdict(std::cerr, c);
   if (json_stdout) std::cout << observer::certificate_to_json(c).dump(2) << "\n";

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that already explained its outcome on stderr
   } catch (const CLI::ParseError& e) {
     std::cerr << "rotorforge: " << e.what() << "\n(run `rotorforge --help` or `rotorforge <command> --help`)\n";
     return 2;

@@ -6,8 +6,10 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "design/cli/commands.hpp"
+#include "design/cli/common_options.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/spec/spec.hpp"
@@ -20,9 +22,9 @@ namespace rotorforge::cli {
 void register_tune(CLI::App& app, GlobalOptions& g) {
   struct Options {
     std::string spec, out;
-    long budget = -1;
-    long long seed = -1;
-    int threads = -1;
+    std::optional<long> budget;
+    std::optional<long long> seed;
+    std::optional<int> threads;
     bool quiet = false, json = false;
   };
   auto o = std::make_shared<Options>();
@@ -37,25 +39,28 @@ void register_tune(CLI::App& app, GlobalOptions& g) {
   c->callback([o, &g]() {
     spec::Spec s = spec::load_spec(o->spec);
     // Overrides are checked here: the loader never saw them.
-    if (o->budget != -1) {
-      if (o->budget < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
-      s.tuning.budget = o->budget;
+    if (o->budget) {
+      if (*o->budget < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+      s.tuning.budget = *o->budget;
     }
-    if (o->seed != -1) {
-      if (o->seed < 0 || o->seed > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
-      s.tuning.seed = static_cast<std::uint64_t>(o->seed);
+    if (o->seed) {
+      if (*o->seed < 0 || *o->seed > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
+      s.tuning.seed = static_cast<std::uint64_t>(*o->seed);
     }
-    if (o->threads != -1) {
-      if (o->threads < 0 || o->threads > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
-      s.tuning.threads = o->threads;
+    if (o->threads) {
+      if (*o->threads < 0 || *o->threads > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
+      s.tuning.threads = *o->threads;
     }
     const bool quiet = g.quiet || o->quiet;
+    // Fault scenarios fly with the spec's fault observer, as `simulate` flies them.
+    std::optional<runs::TakeoffObserverGains> observer;
+    if (tuning::needs_observer(s)) observer = takeoff_observer(s, "");
     OutputDir out(o->out);  // before the work: a bad -o fails now, not after the tuning
 
     tuning::ProgressLine line(std::cerr, !quiet && ::isatty(STDERR_FILENO));
     tuning::TuningResult r;
     try {
-      r = tuning::tune(s, [&](const tuning::TuningProgress& p) { line.update(p); });
+      r = tuning::tune(s, [&](const tuning::TuningProgress& p) { line.update(p); }, observer ? &*observer : nullptr);
     } catch (...) {
       line.finish();
       throw;

@@ -7,11 +7,10 @@
 // M_j. Only one factor of a product may contain unknowns, which is what keeps it affine.
 #pragma once
 
+#include <Eigen/Dense>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace rotorforge::lmi {
 

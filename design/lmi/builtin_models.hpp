@@ -6,10 +6,9 @@
 // Both: B = [0; 1], E = [0; 1] (ERRATA item 13, r = 1), C = I2 (60).
 #pragma once
 
+#include <Eigen/Dense>
 #include <optional>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "design/lmi/observer_problem.hpp"
 
@@ -19,11 +18,11 @@ constexpr double kTakeoffDragOverMass = 0.005;  // d_z / m [1/s]
 
 // Defaults for the built-in models and for the spec's observer block (docs/observer.md
 // explains the choice).
-constexpr double kDefaultGamma = 10.0;          // learning rate, with ||E^T P E|| = 1
-constexpr double kDefaultSigma = 5.0;           // fast law integral weight [1/s]
-constexpr double kDefaultDecayRate = 1.0;       // least decay rate [1/s]
-constexpr double kDefaultDiskCenter = -5.0;     // [rad/s]
-constexpr double kDefaultDiskRadius = 5.0;      // [rad/s]: poles within 10 rad/s of 0
+constexpr double kDefaultGamma = 10.0;               // learning rate, with ||E^T P E|| = 1
+constexpr double kDefaultSigma = 5.0;                // fast law integral weight [1/s]
+constexpr double kDefaultDecayRate = 1.0;            // least decay rate [1/s]
+constexpr double kDefaultDiskCenter = -5.0;          // [rad/s]
+constexpr double kDefaultDiskRadius = 5.0;           // [rad/s]: poles within 10 rad/s of 0
 constexpr double kDefaultSectorHalfAngleDeg = 45.0;  // damping ratio >= 0.707
 
 Objective default_objective();

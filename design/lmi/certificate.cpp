@@ -1,9 +1,8 @@
 #include "design/lmi/certificate.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/Eigenvalues>
 
 #include "design/lmi/structural_checks.hpp"
 
@@ -14,11 +13,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 double max_eig(const Eigen::MatrixXd& m) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose())).eigenvalues().maxCoeff();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose()))
+      .eigenvalues()
+      .maxCoeff();
 }
 
 double min_eig(const Eigen::MatrixXd& m) {
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose())).eigenvalues().minCoeff();
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose()))
+      .eigenvalues()
+      .minCoeff();
 }
 
 double spectral_norm(const Eigen::MatrixXd& m) {
@@ -52,9 +55,11 @@ std::string dims_of(const char* name, const Eigen::MatrixXd& m) {
 std::string gain_mismatch(const ObserverProblem& p, const ObserverGains& g) {
   const auto n = p.A.rows(), q = p.C.rows(), r = p.E.cols();
   std::string s;
-  auto need = [&](const char* name, const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
+  auto need = [&](const char* name, const Eigen::MatrixXd& m, Eigen::Index rows,
+                  Eigen::Index cols) {
     if (m.rows() != rows || m.cols() != cols)
-      s += (s.empty() ? "" : "; ") + dims_of(name, m) + ", expected " + std::to_string(rows) + "x" + std::to_string(cols);
+      s += (s.empty() ? "" : "; ") + dims_of(name, m) + ", expected " + std::to_string(rows) + "x" +
+           std::to_string(cols);
   };
   need("P", g.P, n, n);
   need("Y", g.Y, n, q);
@@ -73,9 +78,10 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
   cs.push_back(make_condition("P_symmetric", "P is symmetric", (g.P - g.P.transpose()).norm() / pn,
                               Relation::less, tol.equality, "P is not symmetric"));
   cert.min_eig_P = min_eig(g.P);
-  cs.push_back(make_condition("P_positive_definite", "min eig(P) / ||P|| > 0 (Theorem 4.1: P > 0)",
-                              cert.min_eig_P / pn, Relation::greater, tol.strict,
-                              "P is not positive definite: min eig(P) = " + number(cert.min_eig_P)));
+  cs.push_back(
+      make_condition("P_positive_definite", "min eig(P) / ||P|| > 0 (Theorem 4.1: P > 0)",
+                     cert.min_eig_P / pn, Relation::greater, tol.strict,
+                     "P is not positive definite: min eig(P) = " + number(cert.min_eig_P)));
   cert.lyapunov_max_eig = max_eig(q + q.transpose());
   cs.push_back(make_condition(
       "lyapunov_51", "max eig(P A + A^T P - Y C - C^T Y^T) / ||P|| < 0 (51)",
@@ -83,13 +89,15 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
       "P A + A^T P - Y C - C^T Y^T is not negative definite: its largest eigenvalue is " +
           number(cert.lyapunov_max_eig)));
   cert.equality_residual = (p.E.transpose() * g.P - g.F * p.C).norm() / pn;
-  cs.push_back(make_condition("equality_51", "||E^T P - F C|| / ||P|| is zero to rounding (51)",
-                              cert.equality_residual, Relation::less, tol.equality,
-                              "E^T P = F C does not hold: relative residual " + number(cert.equality_residual)));
+  cs.push_back(make_condition(
+      "equality_51", "||E^T P - F C|| / ||P|| is zero to rounding (51)", cert.equality_residual,
+      Relation::less, tol.equality,
+      "E^T P = F C does not hold: relative residual " + number(cert.equality_residual)));
   if (g.L) {
     const double scale = pn * L.norm() + g.Y.norm() + std::numeric_limits<double>::min();
     const double res = (g.P * L - g.Y).norm() / scale;
-    cs.push_back(make_condition("gain_consistent", "L = P^-1 Y (52)", res, Relation::less, tol.equality,
+    cs.push_back(make_condition("gain_consistent", "L = P^-1 Y (52)", res, Relation::less,
+                                tol.equality,
                                 "the given L and Y disagree: ||P L - Y|| relative " + number(res)));
   }
   if (p.law == Law::fast) {
@@ -99,17 +107,18 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
         blocks(q + q.transpose(), -q.transpose() * p.E, -p.E.transpose() * q, -2.0 * p.sigma * ete);
     const double v = max_eig(xi);
     cs.push_back(make_condition(
-        "fast_law_lmi", "max eig([[He(Q), -Q^T E], [-E^T Q, -2 sigma E^T P E]]) / ||P|| < 0, Q = P A - Y C",
-        v / pn, Relation::less, -tol.strict,
+        "fast_law_lmi",
+        "max eig([[He(Q), -Q^T E], [-E^T Q, -2 sigma E^T P E]]) / ||P|| < 0, Q = P A - Y C", v / pn,
+        Relation::less, -tol.strict,
         "the fast law's stability condition fails (largest eigenvalue " + number(v) +
             "): raise sigma or lower the observer gain"));
   }
   const Eigen::VectorXcd poles = (p.A - L * p.C).eigenvalues();
   cert.poles.assign(poles.data(), poles.data() + poles.size());
   cert.spectral_abscissa = poles.real().maxCoeff();
-  cs.push_back(make_condition("observer_stable", "max Re eig(A - L C) < 0", cert.spectral_abscissa,
-                              Relation::less, 0.0,
-                              "A - L C is not stable: spectral abscissa " + number(cert.spectral_abscissa)));
+  cs.push_back(make_condition(
+      "observer_stable", "max Re eig(A - L C) < 0", cert.spectral_abscissa, Relation::less, 0.0,
+      "A - L C is not stable: spectral abscissa " + number(cert.spectral_abscissa)));
 }
 
 void objective_conditions(const ObserverProblem& p, const ObserverGains& g, double value,
@@ -127,17 +136,19 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
                                 v / pn, Relation::less, -tol.strict,
                                 "the decay-rate condition fails at alpha = " + number(alpha)));
     if (maximised)
-      cs.push_back(make_condition("decay_rate_requested", "the certified alpha reaches the requested decay_rate",
-                                  alpha, Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
-                                  "alpha = " + number(alpha) + " is below the requested " + number(obj.decay_rate)));
-    cs.push_back(make_condition("decay_rate_achieved", "-max Re eig(A - L C) >= alpha",
-                                -cert.spectral_abscissa, Relation::greater, alpha * (1.0 - 1e-9),
-                                "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(alpha)));
+      cs.push_back(make_condition(
+          "decay_rate_requested", "the certified alpha reaches the requested decay_rate", alpha,
+          Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
+          "alpha = " + number(alpha) + " is below the requested " + number(obj.decay_rate)));
+    cs.push_back(make_condition(
+        "decay_rate_achieved", "-max Re eig(A - L C) >= alpha", -cert.spectral_abscissa,
+        Relation::greater, alpha * (1.0 - 1e-9),
+        "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(alpha)));
   }
   if (obj.kind == ObjectiveKind::min_gain) {
     const double ny = spectral_norm(g.Y);
-    cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny, Relation::less,
-                                value + tol.equality * std::max(value, pn),
+    cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny,
+                                Relation::less, value + tol.equality * std::max(value, pn),
                                 "||Y|| = " + number(ny) + " exceeds the bound " + number(value)));
   }
   if (obj.region.has_disk()) {
@@ -147,19 +158,21 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
                                 v / pn, Relation::less, -tol.strict, "the disk condition fails"));
     double worst = 0.0;
     for (const auto& z : cert.poles) worst = std::max(worst, std::abs(z - c));
-    cs.push_back(make_condition("poles_in_disk", "max |eig(A - L C) - center| < radius", worst,
-                                Relation::less, r,
-                                "a pole lies " + number(worst) + " from the disk center, radius " + number(r)));
+    cs.push_back(make_condition(
+        "poles_in_disk", "max |eig(A - L C) - center| < radius", worst, Relation::less, r,
+        "a pole lies " + number(worst) + " from the disk center, radius " + number(r)));
   }
   if (obj.region.has_sector()) {
     const double th = *obj.region.sector_half_angle_deg * kPi / 180.0;
     const Eigen::MatrixXd he = q + q.transpose(), sk = q - q.transpose();
-    const double v = max_eig(blocks(std::sin(th) * he, std::cos(th) * sk, -std::cos(th) * sk, std::sin(th) * he));
-    cs.push_back(make_condition("sector_lmi", "max eig(sector LMI) / ||P|| < 0", v / pn, Relation::less,
-                                -tol.strict, "the damping-sector condition fails"));
+    const double v = max_eig(
+        blocks(std::sin(th) * he, std::cos(th) * sk, -std::cos(th) * sk, std::sin(th) * he));
+    cs.push_back(make_condition("sector_lmi", "max eig(sector LMI) / ||P|| < 0", v / pn,
+                                Relation::less, -tol.strict, "the damping-sector condition fails"));
     double worst = 0.0;  // angle of -z from the positive real axis, degrees
     for (const auto& z : cert.poles) worst = std::max(worst, std::abs(std::arg(-z)) * 180.0 / kPi);
-    cs.push_back(make_condition("poles_in_sector", "max angle of a pole from the negative real axis < theta [deg]",
+    cs.push_back(make_condition("poles_in_sector",
+                                "max angle of a pole from the negative real axis < theta [deg]",
                                 worst, Relation::less, *obj.region.sector_half_angle_deg,
                                 "a pole is " + number(worst) + " deg from the negative real axis"));
   }
@@ -173,14 +186,15 @@ const Condition* Certificate::find(const std::string& name) const {
   return nullptr;
 }
 
-Certificate certify(const ObserverProblem& problem, const ObserverGains& gains, double objective_value,
-                    const CertificateTolerances& tol) {
+Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
+                    double objective_value, const CertificateTolerances& tol) {
   Certificate cert;
   cert.conditions = structural_conditions(problem);
   if (cert.conditions.front().passed) {
     const std::string mismatch = gain_mismatch(problem, gains);
-    cert.conditions.push_back(make_condition("gain_dimensions", "P, Y, F (and L) match the model's sizes",
-                                             mismatch.empty() ? 0.0 : 1.0, Relation::equal, 0.0, mismatch));
+    cert.conditions.push_back(
+        make_condition("gain_dimensions", "P, Y, F (and L) match the model's sizes",
+                       mismatch.empty() ? 0.0 : 1.0, Relation::equal, 0.0, mismatch));
     if (mismatch.empty()) {
       const bool finite = gains.P.allFinite() && gains.Y.allFinite() && gains.F.allFinite() &&
                           (!gains.L || gains.L->allFinite());
@@ -188,7 +202,8 @@ Certificate certify(const ObserverProblem& problem, const ObserverGains& gains, 
                                                finite ? 0.0 : 1.0, Relation::equal, 0.0,
                                                "a matrix holds NaN or Inf"));
       if (finite) {
-        const Eigen::MatrixXd L = gains.L ? *gains.L : Eigen::MatrixXd(gains.P.ldlt().solve(gains.Y));
+        const Eigen::MatrixXd L =
+            gains.L ? *gains.L : Eigen::MatrixXd(gains.P.ldlt().solve(gains.Y));
         theorem_conditions(problem, gains, L, tol, cert);
         objective_conditions(problem, gains, objective_value, tol, cert);
       }

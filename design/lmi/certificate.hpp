@@ -14,13 +14,12 @@
 //                    disk_lmi, poles_in_disk, sector_lmi, poles_in_sector
 #pragma once
 
+#include <Eigen/Dense>
 #include <complex>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "design/lmi/condition.hpp"
 #include "design/lmi/observer_problem.hpp"
@@ -46,7 +45,7 @@ struct Certificate {
 
   // Headline margins (NaN when not evaluated).
   double min_eig_P = std::numeric_limits<double>::quiet_NaN();
-  double lyapunov_max_eig = std::numeric_limits<double>::quiet_NaN();  // of (51), absolute
+  double lyapunov_max_eig = std::numeric_limits<double>::quiet_NaN();   // of (51), absolute
   double equality_residual = std::numeric_limits<double>::quiet_NaN();  // relative to ||P||
   double spectral_abscissa = std::numeric_limits<double>::quiet_NaN();  // of A - L C
 

@@ -11,9 +11,15 @@ Condition make_condition(std::string name, std::string meaning, double value, Re
   c.relation = relation;
   c.limit = limit;
   switch (relation) {
-    case Relation::less: c.passed = value < limit; break;
-    case Relation::greater: c.passed = value > limit; break;
-    case Relation::equal: c.passed = value == limit; break;
+    case Relation::less:
+      c.passed = value < limit;
+      break;
+    case Relation::greater:
+      c.passed = value > limit;
+      break;
+    case Relation::equal:
+      c.passed = value == limit;
+      break;
   }
   // NaN compares false above, so a non-finite measurement never passes.
   if (!c.passed) c.explanation = std::move(explanation_if_failed);
@@ -22,9 +28,12 @@ Condition make_condition(std::string name, std::string meaning, double value, Re
 
 std::string relation_symbol(Relation r) {
   switch (r) {
-    case Relation::less: return "<";
-    case Relation::greater: return ">";
-    case Relation::equal: return "==";
+    case Relation::less:
+      return "<";
+    case Relation::greater:
+      return ">";
+    case Relation::equal:
+      return "==";
   }
   return "?";
 }

@@ -9,11 +9,11 @@ namespace rotorforge::observer {
 enum class Relation { less, greater, equal };
 
 struct Condition {
-  std::string name;         // stable identifier, e.g. "lyapunov_51"
-  std::string meaning;      // what the condition asserts
-  double value = 0.0;       // the measured number
+  std::string name;     // stable identifier, e.g. "lyapunov_51"
+  std::string meaning;  // what the condition asserts
+  double value = 0.0;   // the measured number
   Relation relation = Relation::less;
-  double limit = 0.0;       // passes iff value <relation> limit
+  double limit = 0.0;  // passes iff value <relation> limit
   bool passed = false;
   std::string explanation;  // why it failed, in plain words (empty when it holds)
 };

@@ -14,13 +14,13 @@
 // printlevel and the parameters directly (printlevel 0: silent).
 #include "design/lmi/csdp_backend.hpp"
 
+#include <csdp/declarations.h>  // extern "C" inside
+
 #include <algorithm>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
 #include <vector>
-
-#include <csdp/declarations.h>  // extern "C" inside
 
 namespace rotorforge::lmi {
 
@@ -33,11 +33,13 @@ T* c_alloc(std::size_t count) {
   return static_cast<T*>(p);
 }
 
-// The problem in CSDP's layout, freed by free_prob().
+// The problem in CSDP's layout, freed by free_prob(). Built by build() on a constructed,
+// all-null object, so that the destructor also frees a problem whose building threw.
 class CsdpProblem {
  public:
-  explicit CsdpProblem(const StandardForm& sf);
+  CsdpProblem() = default;
   ~CsdpProblem() { free_prob(n_, k_, C_, a_, constraints_, X_, y_, Z_); }
+  void build(const StandardForm& sf);
   CsdpProblem(const CsdpProblem&) = delete;
   CsdpProblem& operator=(const CsdpProblem&) = delete;
 
@@ -51,13 +53,12 @@ class CsdpProblem {
   constraintmatrix* constraints_ = nullptr;
 };
 
-CsdpProblem::CsdpProblem(const StandardForm& sf) {
+void CsdpProblem::build(const StandardForm& sf) {
   const int nb = static_cast<int>(sf.blocks.size());
-  k_ = sf.unknowns();
   for (const auto& b : sf.blocks) n_ += b.size;
 
-  C_.nblocks = nb;
   C_.blocks = c_alloc<blockrec>(static_cast<std::size_t>(nb) + 1);
+  C_.nblocks = nb;
   for (int b = 1; b <= nb; ++b) {
     const LmiBlock& blk = sf.blocks[static_cast<std::size_t>(b - 1)];
     const int s = blk.size;
@@ -71,6 +72,7 @@ CsdpProblem::CsdpProblem(const StandardForm& sf) {
             -0.5 * (blk.constant((j - 1) * s + (i - 1)) + blk.constant((i - 1) * s + (j - 1)));
   }
 
+  k_ = sf.unknowns();
   a_ = c_alloc<double>(static_cast<std::size_t>(k_) + 1);
   for (int i = 1; i <= k_; ++i) a_[i] = sf.cost(i - 1);
 
@@ -121,9 +123,11 @@ CsdpProblem::CsdpProblem(const StandardForm& sf) {
 }
 
 // What easy_sdp() allocates around sdp(): block workspaces, vectors, the fill structure.
+// Two-phase like CsdpProblem, for the same reason.
 class Workspace {
  public:
-  explicit Workspace(const CsdpProblem& p) {
+  Workspace() = default;
+  void allocate(const CsdpProblem& p) {
     alloc_mat(p.C_, &work1);
     alloc_mat(p.C_, &work2);
     alloc_mat(p.C_, &work3);
@@ -239,22 +243,23 @@ paramstruc make_params(const CsdpSettings& s) {
 CsdpResult solve_with_csdp(const StandardForm& sf, const CsdpSettings& settings) {
   if (sf.blocks.empty() || sf.unknowns() == 0)
     throw std::logic_error("csdp backend: needs at least one block and one unknown");
-  CsdpProblem p(sf);
-  Workspace w(p);
+  CsdpProblem p;
+  p.build(sf);
+  Workspace w;
+  w.allocate(p);
   link_constraints(p, w);
   const int printlevel = 0;
   makefill(p.k_, p.C_, p.constraints_, &w.fill, w.work1, printlevel);
   sort_entries(p.k_, p.C_, p.constraints_);
 
   CsdpResult result;
-  result.code = sdp(p.n_, p.k_, p.C_, p.a_, 0.0, p.constraints_, w.byblocks.data(), w.fill, p.X_,
-                    p.y_, p.Z_, w.cholxinv, w.cholzinv, &result.primal_objective,
-                    &result.dual_objective, w.work1, w.work2, w.work3, w.workvec[0].data(),
-                    w.workvec[1].data(), w.workvec[2].data(), w.workvec[3].data(),
-                    w.workvec[4].data(), w.workvec[5].data(), w.workvec[6].data(),
-                    w.workvec[7].data(), w.diagO.data(), w.bestx, w.besty.data(), w.bestz, w.Zi,
-                    w.O.data(), w.rhs.data(), w.dZ, w.dX, w.dy.data(), w.dy1.data(), w.Fp.data(),
-                    printlevel, make_params(settings));
+  result.code = sdp(
+      p.n_, p.k_, p.C_, p.a_, 0.0, p.constraints_, w.byblocks.data(), w.fill, p.X_, p.y_, p.Z_,
+      w.cholxinv, w.cholzinv, &result.primal_objective, &result.dual_objective, w.work1, w.work2,
+      w.work3, w.workvec[0].data(), w.workvec[1].data(), w.workvec[2].data(), w.workvec[3].data(),
+      w.workvec[4].data(), w.workvec[5].data(), w.workvec[6].data(), w.workvec[7].data(),
+      w.diagO.data(), w.bestx, w.besty.data(), w.bestz, w.Zi, w.O.data(), w.rhs.data(), w.dZ, w.dX,
+      w.dy.data(), w.dy1.data(), w.Fp.data(), printlevel, make_params(settings));
   result.z.resize(p.k_);
   for (int i = 1; i <= p.k_; ++i) result.z(i - 1) = p.y_[i];
   return result;

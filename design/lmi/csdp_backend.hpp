@@ -18,8 +18,8 @@ struct CsdpSettings {
 };
 
 struct CsdpResult {
-  int code = -1;          // CSDP's return code (see solver_status.hpp)
-  Eigen::VectorXd z;      // the reduced unknowns (CSDP's dual vector y)
+  int code = -1;      // CSDP's return code (see solver_status.hpp)
+  Eigen::VectorXd z;  // the reduced unknowns (CSDP's dual vector y)
   double primal_objective = 0.0;
   double dual_objective = 0.0;
 };

@@ -42,8 +42,9 @@ ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
   if (obj.region.has_sector()) {
     const double th = *obj.region.sector_half_angle_deg * kPi / 180.0;
     const AffineExpr skew = Q - Q.transpose();
-    prob.add(lmi::symmetric_block(std::sin(th) * HeQ, std::cos(th) * skew, std::sin(th) * HeQ) < 0.0,
-             "sector");
+    prob.add(
+        lmi::symmetric_block(std::sin(th) * HeQ, std::cos(th) * skew, std::sin(th) * HeQ) < 0.0,
+        "sector");
   }
 
   std::optional<lmi::MatrixVar> t;

@@ -23,7 +23,8 @@
 //     dV/dt = e_x^T He(P A_L) e_x + 2 e_x^T P E e_f
 //             - 2 sigma^-1 e_f^T F C (A_L e_x + E e_f) - 2 e_f^T F C e_x.
 // With F C = E^T P (51) the two cross terms 2 e_x^T P E e_f and -2 e_f^T E^T P e_x cancel:
-//     dV/dt = [e_x; e_f]^T [[He(Q), -sigma^-1 Q^T E], [-sigma^-1 E^T Q, -2 sigma^-1 E^T P E]] [e_x; e_f].
+//     dV/dt = [e_x; e_f]^T [[He(Q), -sigma^-1 Q^T E], [-sigma^-1 E^T Q, -2 sigma^-1 E^T P E]] [e_x;
+//     e_f].
 // The congruence diag(I, sigma I) gives Xi above, linear in (P, Y) for a given sigma. Xi < 0
 // makes dV/dt negative definite in (e_x, e_f): both errors converge exponentially, where (49)
 // gives only dV/dt = e_x^T He(Q) e_x <= 0 (56). For a bounded df/dt the extra term

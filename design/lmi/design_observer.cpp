@@ -3,6 +3,8 @@
 #include <cmath>
 #include <optional>
 
+#include <Eigen/Eigenvalues>
+
 #include "design/common/errors.hpp"
 #include "design/lmi/design_lmis.hpp"
 #include "design/lmi/solve.hpp"
@@ -17,19 +19,21 @@ void require_valid_parameters(const ObserverProblem& p, const std::vector<Condit
   for (const auto& c : structural) {
     if (c.passed) continue;
     if (c.name == "dimensions") throw InputError("", 0, "observer", c.explanation);
-    if (c.name == "gamma_positive_definite") throw InputError("", 0, "gamma", c.explanation);
-    if (c.name == "sigma_positive") throw InputError("", 0, "sigma", c.explanation);
+    if (c.name == "gamma_positive_definite") throw InputError("", 0, "observer.gamma", c.explanation);
+    if (c.name == "sigma_positive") throw InputError("", 0, "observer.sigma", c.explanation);
   }
   const Objective& o = p.objective;
   if (!(o.decay_rate >= 0.0) || !std::isfinite(o.decay_rate))
-    throw InputError("", 0, "decay_rate", "must be a finite number >= 0");
+    throw InputError("", 0, "observer.decay_rate", "must be a finite number >= 0");
   const PoleRegion& r = o.region;
   if (r.disk_center.has_value() != r.disk_radius.has_value())
-    throw InputError("", 0, "pole_region", "a disk needs both disk_center and disk_radius");
-  if (r.has_disk() && (!std::isfinite(*r.disk_center) || !(*r.disk_radius > 0.0) || !std::isfinite(*r.disk_radius)))
-    throw InputError("", 0, "pole_region.disk_radius", "the disk needs a finite center and a radius > 0");
+    throw InputError("", 0, "observer.pole_region", "a disk needs both disk_center and disk_radius");
+  if (r.has_disk() &&
+      (!std::isfinite(*r.disk_center) || !(*r.disk_radius > 0.0) || !std::isfinite(*r.disk_radius)))
+    throw InputError("", 0, "observer.pole_region.disk_radius",
+                     "the disk needs a finite center and a radius > 0");
   if (r.has_sector() && !(*r.sector_half_angle_deg > 0.0 && *r.sector_half_angle_deg < 90.0))
-    throw InputError("", 0, "pole_region.sector_half_angle_deg", "must lie in (0, 90) degrees");
+    throw InputError("", 0, "observer.pole_region.sector_half_angle_deg", "must lie in (0, 90) degrees");
 }
 
 struct Attempt {
@@ -41,7 +45,8 @@ struct Attempt {
 };
 
 // One solve at decay rate alpha, scaled and certified.
-Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o, ObserverDesign& acc) {
+Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
+                ObserverDesign& acc) {
   const ObserverLmi m = build_observer_lmi(p, alpha);
   lmi::SolveOptions so;
   so.strict_margin = o.strict_margin;
@@ -55,7 +60,8 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o, 
   // the fault law applies. Scaling so that ||E^T P E|| = 1 (which the paper's P = I with
   // E = [0; 1] satisfies) gives Gamma the same meaning in every design.
   const Eigen::MatrixXd p0 = s.value(m.P);
-  const double k = 1.0 / (p.E.transpose() * p0 * p.E).norm();
+  const Eigen::MatrixXd ete = p.E.transpose() * p0 * p.E;
+  const double k = 1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ete).eigenvalues().maxCoeff();
   a.gains.P = k * p0;
   a.gains.Y = k * s.value(m.Y);
   a.gains.F = k * s.value(m.F);
@@ -69,9 +75,9 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o, 
   if (lmi::has_solution(a.status))
     throw NoSolution("certificate", a.certificate.first_failure + ": " + a.certificate.reason);
   std::string what = p.law == Law::adaptive ? "Theorem 4.1 (51)" : "the fast law's condition";
-  if (alpha > 0.0)
-    what += " with decay rate " + std::to_string(alpha);
-  if (p.objective.region.has_disk() || p.objective.region.has_sector()) what += " inside the pole region";
+  if (alpha > 0.0) what += " with decay rate " + std::to_string(alpha);
+  if (p.objective.region.has_disk() || p.objective.region.has_sector())
+    what += " inside the pole region";
   throw NoSolution("lmi", what + " has no solution (solver: " + lmi::status_name(a.status) + ", " +
                               lmi::status_meaning(a.status) + ")");
 }

@@ -10,13 +10,14 @@
 namespace rotorforge::observer {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 namespace {
 
-json matrix_to_json(const Eigen::MatrixXd& m) {
-  json rows = json::array();
+ordered_json matrix_to_json(const Eigen::MatrixXd& m) {
+  ordered_json rows = ordered_json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
+    ordered_json row = ordered_json::array();
     for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
     rows.push_back(std::move(row));
   }
@@ -24,7 +25,8 @@ json matrix_to_json(const Eigen::MatrixXd& m) {
 }
 
 Eigen::MatrixXd matrix_from_json(const json& j, const std::string& file, const std::string& field) {
-  const std::string shape_error = "must be a matrix: an array of rows, each an array of numbers of equal length";
+  const std::string shape_error =
+      "must be a matrix: an array of rows, each an array of numbers of equal length";
   if (!j.is_array()) throw InputError(file, 0, field, shape_error);
   const auto rows = static_cast<Eigen::Index>(j.size());
   const auto cols = rows > 0 && j[0].is_array() ? static_cast<Eigen::Index>(j[0].size()) : 0;
@@ -36,7 +38,9 @@ Eigen::MatrixXd matrix_from_json(const json& j, const std::string& file, const s
     for (Eigen::Index k = 0; k < cols; ++k) {
       const json& v = row[static_cast<std::size_t>(k)];
       if (!v.is_number())
-        throw InputError(file, 0, field, "entry (" + std::to_string(i + 1) + ", " + std::to_string(k + 1) + ") is not a number");
+        throw InputError(
+            file, 0, field,
+            "entry (" + std::to_string(i + 1) + ", " + std::to_string(k + 1) + ") is not a number");
       m(i, k) = v.get<double>();
     }
   }
@@ -53,12 +57,15 @@ std::string string_from_json(const json& j, const std::string& file, const std::
   return j.get<std::string>();
 }
 
-json objective_to_json(const Objective& o, double value) {
-  json region = json::object();
+ordered_json objective_to_json(const Objective& o, double value) {
+  ordered_json region = ordered_json::object();
   if (o.region.disk_center) region["disk_center"] = *o.region.disk_center;
   if (o.region.disk_radius) region["disk_radius"] = *o.region.disk_radius;
-  if (o.region.sector_half_angle_deg) region["sector_half_angle_deg"] = *o.region.sector_half_angle_deg;
-  return json{{"kind", objective_name(o.kind)}, {"value", value}, {"decay_rate", o.decay_rate},
+  if (o.region.sector_half_angle_deg)
+    region["sector_half_angle_deg"] = *o.region.sector_half_angle_deg;
+  return ordered_json{{"kind", objective_name(o.kind)},
+              {"value", value},
+              {"decay_rate", o.decay_rate},
               {"pole_region", region}};
 }
 
@@ -67,20 +74,25 @@ void objective_from_json(const json& j, const std::string& file, CheckInput& in)
   if (!j.contains("kind")) throw InputError(file, 0, "objective.kind", "is missing");
   const std::string kind = string_from_json(j["kind"], file, "objective.kind");
   const auto k = objective_from_name(kind);
-  if (!k) throw InputError(file, 0, "objective.kind", "'" + kind + "' is not feasibility, decay_rate or min_gain");
+  if (!k)
+    throw InputError(file, 0, "objective.kind",
+                     "'" + kind + "' is not feasibility, decay_rate or min_gain");
   Objective& o = in.problem.objective;
   o = Objective{};
   o.kind = *k;
   if (*k != ObjectiveKind::feasibility) {
-    if (!j.contains("value")) throw InputError(file, 0, "objective.value", "is missing (the certified alpha or t)");
+    if (!j.contains("value"))
+      throw InputError(file, 0, "objective.value", "is missing (the certified alpha or t)");
     in.objective_value = number_from_json(j["value"], file, "objective.value");
   }
-  if (j.contains("decay_rate")) o.decay_rate = number_from_json(j["decay_rate"], file, "objective.decay_rate");
+  if (j.contains("decay_rate"))
+    o.decay_rate = number_from_json(j["decay_rate"], file, "objective.decay_rate");
   if (j.contains("pole_region")) {
     const json& r = j["pole_region"];
     if (!r.is_object()) throw InputError(file, 0, "objective.pole_region", "must be an object");
     auto opt = [&](const char* key, std::optional<double>& dst) {
-      if (r.contains(key)) dst = number_from_json(r[key], file, std::string("objective.pole_region.") + key);
+      if (r.contains(key))
+        dst = number_from_json(r[key], file, std::string("objective.pole_region.") + key);
     };
     opt("disk_center", o.region.disk_center);
     opt("disk_radius", o.region.disk_radius);
@@ -90,15 +102,19 @@ void objective_from_json(const json& j, const std::string& file, CheckInput& in)
 
 }  // namespace
 
-json certificate_to_json(const Certificate& c) {
-  json conditions = json::array();
+ordered_json certificate_to_json(const Certificate& c) {
+  ordered_json conditions = ordered_json::array();
   for (const auto& k : c.conditions)
-    conditions.push_back(json{{"name", k.name}, {"meaning", k.meaning}, {"value", k.value},
-                              {"relation", relation_symbol(k.relation)}, {"limit", k.limit},
-                              {"passed", k.passed}, {"explanation", k.explanation}});
-  json poles = json::array();
-  for (const auto& z : c.poles) poles.push_back(json::array({z.real(), z.imag()}));
-  return json{{"passed", c.passed},
+    conditions.push_back(ordered_json{{"name", k.name},
+                              {"meaning", k.meaning},
+                              {"value", k.value},
+                              {"relation", relation_symbol(k.relation)},
+                              {"limit", k.limit},
+                              {"passed", k.passed},
+                              {"explanation", k.explanation}});
+  ordered_json poles = ordered_json::array();
+  for (const auto& z : c.poles) poles.push_back(ordered_json::array({z.real(), z.imag()}));
+  return ordered_json{{"passed", c.passed},
               {"first_failure", c.first_failure},
               {"reason", c.reason},
               {"min_eig_P", c.min_eig_P},
@@ -109,26 +125,28 @@ json certificate_to_json(const Certificate& c) {
               {"conditions", conditions}};
 }
 
-json design_to_json(const ObserverDesign& d) {
+ordered_json design_to_json(const ObserverDesign& d) {
   const ObserverProblem& p = d.problem;
-  return json{{"format", "rotorforge-observer"},
-              {"version", 1},
-              {"model", p.model},
-              {"A", matrix_to_json(p.A)},
-              {"B", matrix_to_json(p.B)},
-              {"C", matrix_to_json(p.C)},
-              {"E", matrix_to_json(p.E)},
-              {"P", matrix_to_json(d.P)},
-              {"Y", matrix_to_json(d.Y)},
-              {"F", matrix_to_json(d.F)},
-              {"L", matrix_to_json(d.L)},
-              {"Gamma", matrix_to_json(p.Gamma)},
-              {"GammaF", matrix_to_json(d.gamma_f())},
-              {"sigma", p.sigma},
-              {"law", law_name(p.law)},
-              {"objective", objective_to_json(p.objective, d.objective_value)},
-              {"solver", json{{"name", "CSDP"}, {"solve_seconds", d.solve_seconds}, {"calls", d.solver_calls}}},
-              {"certificate", certificate_to_json(d.certificate)}};
+  return ordered_json{
+      {"format", "rotorforge-observer"},
+      {"version", 1},
+      {"model", p.model},
+      {"A", matrix_to_json(p.A)},
+      {"B", matrix_to_json(p.B)},
+      {"C", matrix_to_json(p.C)},
+      {"E", matrix_to_json(p.E)},
+      {"P", matrix_to_json(d.P)},
+      {"Y", matrix_to_json(d.Y)},
+      {"F", matrix_to_json(d.F)},
+      {"L", matrix_to_json(d.L)},
+      {"Gamma", matrix_to_json(p.Gamma)},
+      {"GammaF", matrix_to_json(d.gamma_f())},
+      {"sigma", p.sigma},
+      {"law", law_name(p.law)},
+      {"objective", objective_to_json(p.objective, d.objective_value)},
+      {"solver",
+       ordered_json{{"name", "CSDP"}, {"solve_seconds", d.solve_seconds}, {"calls", d.solver_calls}}},
+      {"certificate", certificate_to_json(d.certificate)}};
 }
 
 CheckInput check_input_from_json(const json& j, const std::string& file) {
@@ -153,7 +171,8 @@ CheckInput check_input_from_json(const json& j, const std::string& file) {
   matrix("E", custom, p.E);
   if (custom) p.B = Eigen::MatrixXd::Zero(p.A.rows(), 0);
   matrix("B", false, p.B);
-  if (custom || !j.contains("Gamma")) p.Gamma = kDefaultGamma * Eigen::MatrixXd::Identity(p.E.cols(), p.E.cols());
+  if (custom || !j.contains("Gamma"))
+    p.Gamma = kDefaultGamma * Eigen::MatrixXd::Identity(p.E.cols(), p.E.cols());
   if (j.contains("Gamma")) {
     p.Gamma = j["Gamma"].is_number() ? Eigen::MatrixXd::Constant(1, 1, j["Gamma"].get<double>())
                                      : matrix_from_json(j["Gamma"], file, "Gamma");
@@ -176,7 +195,8 @@ CheckInput check_input_from_json(const json& j, const std::string& file) {
     in.gains.Y = matrix_from_json(j["Y"], file, "Y");
   } else {
     if (in.gains.L->rows() != in.gains.P.cols())
-      throw InputError(file, 0, "L", "must have as many rows as P (" + std::to_string(in.gains.P.cols()) + ")");
+      throw InputError(file, 0, "L",
+                       "must have as many rows as P (" + std::to_string(in.gains.P.cols()) + ")");
     in.gains.Y = in.gains.P * *in.gains.L;  // (52): L = P^-1 Y
   }
   return in;
@@ -192,8 +212,10 @@ CheckInput read_check_input(const std::string& path) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    const std::size_t upto = std::min(text.size(), e.byte > 0 ? std::size_t(e.byte - 1) : std::size_t(0));
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+    const std::size_t upto =
+        std::min(text.size(), e.byte > 0 ? std::size_t(e.byte - 1) : std::size_t(0));
+    const int line = 1 + static_cast<int>(std::count(
+                             text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
     throw InputError(path, line, "", std::string("is not valid JSON: ") + e.what());
   }
   return check_input_from_json(j, path);

@@ -9,22 +9,22 @@
 //     "certificate": { "passed", "first_failure", "reason", margins, "poles", "conditions" } }
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "design/lmi/certificate.hpp"
 #include "design/lmi/design_observer.hpp"
 
 namespace rotorforge::observer {
 
-nlohmann::json certificate_to_json(const Certificate& c);
-nlohmann::json design_to_json(const ObserverDesign& d);
+// ordered_json: the keys are written in the order above, readable top to bottom.
+nlohmann::ordered_json certificate_to_json(const Certificate& c);
+nlohmann::ordered_json design_to_json(const ObserverDesign& d);
 
 // What `lmi --check` certifies: the model, the matrices, and the objective's value.
 struct CheckInput {
   ObserverProblem problem;
-  ObserverGains gains;        // Y = P L when only L was given
+  ObserverGains gains;  // Y = P L when only L was given
   double objective_value = 0.0;
 };
 

@@ -6,9 +6,12 @@ std::string law_name(Law law) { return law == Law::adaptive ? "adaptive" : "fast
 
 std::string objective_name(ObjectiveKind kind) {
   switch (kind) {
-    case ObjectiveKind::feasibility: return "feasibility";
-    case ObjectiveKind::decay_rate: return "decay_rate";
-    case ObjectiveKind::min_gain: return "min_gain";
+    case ObjectiveKind::feasibility:
+      return "feasibility";
+    case ObjectiveKind::decay_rate:
+      return "decay_rate";
+    case ObjectiveKind::min_gain:
+      return "min_gain";
   }
   return "unknown";
 }
@@ -20,7 +23,8 @@ std::optional<Law> law_from_name(const std::string& name) {
 }
 
 std::optional<ObjectiveKind> objective_from_name(const std::string& name) {
-  for (ObjectiveKind k : {ObjectiveKind::feasibility, ObjectiveKind::decay_rate, ObjectiveKind::min_gain})
+  for (ObjectiveKind k :
+       {ObjectiveKind::feasibility, ObjectiveKind::decay_rate, ObjectiveKind::min_gain})
     if (objective_name(k) == name) return k;
   return std::nullopt;
 }

@@ -10,10 +10,9 @@
 // Theorem 4.1 (51): P > 0, P A + A^T P - Y C - C^T Y^T < 0, E^T P = F C; L = P^-1 Y (52).
 #pragma once
 
+#include <Eigen/Dense>
 #include <optional>
 #include <string>
-
-#include <Eigen/Dense>
 
 namespace rotorforge::observer {
 

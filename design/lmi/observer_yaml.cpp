@@ -1,9 +1,8 @@
 #include "design/lmi/observer_yaml.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Eigenvalues>
 
 #include "design/common/errors.hpp"
 #include "design/lmi/builtin_models.hpp"
@@ -20,9 +19,10 @@ std::string fmt(double v) {
   return s;
 }
 
-const std::vector<std::string> kTopKeys = {"model", "A", "B", "C", "E", "gamma", "sigma", "law",
-                                           "objective", "decay_rate", "pole_region"};
-const std::vector<std::string> kRegionKeys = {"disk_center", "disk_radius", "sector_half_angle_deg"};
+const std::vector<std::string> kTopKeys = {
+    "model", "A", "B", "C", "E", "gamma", "sigma", "law", "objective", "decay_rate", "pole_region"};
+const std::vector<std::string> kRegionKeys = {"disk_center", "disk_radius",
+                                              "sector_half_angle_deg"};
 
 // Reads one block, remembering where each key was for errors found after parsing.
 class BlockReader {
@@ -45,8 +45,9 @@ class BlockReader {
       const std::string key = it->first.as<std::string>();
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       const std::string near = closest_match(key, known);
-      throw InputError(file_, line(it->first), field(key),
-                       "unknown key" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+      throw InputError(
+          file_, line(it->first), field(key),
+          "unknown key" + (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
     }
   }
 
@@ -71,24 +72,28 @@ class BlockReader {
 
   Eigen::MatrixXd matrix(const std::string& key) const {
     const YAML::Node n = get(key);
-    const std::string shape = "must be a matrix: a list of rows, each a list of numbers of equal length";
+    const std::string shape =
+        "must be a matrix: a list of rows, each a list of numbers of equal length";
     if (!n.IsSequence() || n.size() == 0) fail(key, shape);
     const std::size_t cols = n[0].IsSequence() ? n[0].size() : 0;
     if (cols == 0) fail(key, shape);
     Eigen::MatrixXd m(static_cast<Eigen::Index>(n.size()), static_cast<Eigen::Index>(cols));
     for (std::size_t i = 0; i < n.size(); ++i) {
       if (!n[i].IsSequence() || n[i].size() != cols)
-        throw InputError(file_, line(n[i]), field(key), shape + " (row " + std::to_string(i + 1) + ")");
+        throw InputError(file_, line(n[i]), field(key),
+                         shape + " (row " + std::to_string(i + 1) + ")");
       for (std::size_t j = 0; j < cols; ++j) {
         const YAML::Node v = n[i][j];
         double x = 0.0;
         try {
           x = v.as<double>();
         } catch (const YAML::BadConversion&) {
-          throw InputError(file_, line(v), field(key), "entry (" + std::to_string(i + 1) + ", " +
-                                                           std::to_string(j + 1) + ") is not a number");
+          throw InputError(file_, line(v), field(key),
+                           "entry (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) +
+                               ") is not a number");
         }
-        if (!std::isfinite(x)) throw InputError(file_, line(v), field(key), "entries must be finite");
+        if (!std::isfinite(x))
+          throw InputError(file_, line(v), field(key), "entries must be finite");
         m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = x;
       }
     }
@@ -101,15 +106,19 @@ class BlockReader {
   std::string prefix_;
 };
 
-std::string dims(const Eigen::MatrixXd& m) { return std::to_string(m.rows()) + "x" + std::to_string(m.cols()); }
+std::string dims(const Eigen::MatrixXd& m) {
+  return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
+}
 
 void read_model(const BlockReader& r, ObserverProblem& p) {
   const bool gives_matrices = r.has("A") || r.has("B") || r.has("C") || r.has("E");
-  const std::string model = r.has("model") ? r.text("model") : (gives_matrices ? "custom" : "takeoff");
+  const std::string model =
+      r.has("model") ? r.text("model") : (gives_matrices ? "custom" : "takeoff");
   if (auto builtin = builtin_problem(model)) {
     p = *builtin;
     for (const char* k : {"A", "B", "C", "E"})
-      if (r.has(k)) r.fail(k, "is fixed by model " + model + "; use model: custom to give your own");
+      if (r.has(k))
+        r.fail(k, "is fixed by model " + model + "; use model: custom to give your own");
     return;
   }
   if (model != "custom")
@@ -124,20 +133,26 @@ void read_model(const BlockReader& r, ObserverProblem& p) {
   p.E = r.matrix("E");
   const auto n = p.A.rows();
   if (p.A.cols() != n) r.fail("A", "must be square, it is " + dims(p.A));
-  if (p.B.rows() != n) r.fail("B", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.B));
-  if (p.C.cols() != n) r.fail("C", "must have " + std::to_string(n) + " columns like A, it is " + dims(p.C));
-  if (p.E.rows() != n) r.fail("E", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.E));
+  if (p.B.rows() != n)
+    r.fail("B", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.B));
+  if (p.C.cols() != n)
+    r.fail("C", "must have " + std::to_string(n) + " columns like A, it is " + dims(p.C));
+  if (p.E.rows() != n)
+    r.fail("E", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.E));
   p.Gamma = kDefaultGamma * Eigen::MatrixXd::Identity(p.E.cols(), p.E.cols());
 }
 
 void read_gains(const BlockReader& r, ObserverProblem& p) {
   const auto nf = p.E.cols();
   if (r.has("gamma")) {
-    p.Gamma = r.get("gamma").IsScalar() ? r.number("gamma") * Eigen::MatrixXd::Identity(nf, nf) : r.matrix("gamma");
+    p.Gamma = r.get("gamma").IsScalar() ? r.number("gamma") * Eigen::MatrixXd::Identity(nf, nf)
+                                        : r.matrix("gamma");
     if (p.Gamma.rows() != nf || p.Gamma.cols() != nf)
-      r.fail("gamma", "must be a number or " + std::to_string(nf) + "x" + std::to_string(nf) + " (one row per fault), it is " + dims(p.Gamma));
+      r.fail("gamma", "must be a number or " + std::to_string(nf) + "x" + std::to_string(nf) +
+                          " (one row per fault), it is " + dims(p.Gamma));
     const bool symmetric = (p.Gamma - p.Gamma.transpose()).norm() <= 1e-12 * (1.0 + p.Gamma.norm());
-    if (!symmetric || Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.Gamma).eigenvalues().minCoeff() <= 0.0)
+    if (!symmetric ||
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.Gamma).eigenvalues().minCoeff() <= 0.0)
       r.fail("gamma", "must be symmetric positive definite (Theorem 4.1: Gamma > 0)");
   }
   if (r.has("sigma")) {
@@ -168,7 +183,8 @@ void read_objective(const BlockReader& r, const std::string& file, ObserverProbl
   const YAML::Node node = r.get("pole_region");
   o.region = PoleRegion{};  // given explicitly: replaces the default region
   if (node.IsNull()) return;
-  if (!node.IsMap()) r.fail("pole_region", "must be a map with disk_center, disk_radius, sector_half_angle_deg");
+  if (!node.IsMap())
+    r.fail("pole_region", "must be a map with disk_center, disk_radius, sector_half_angle_deg");
   const BlockReader g(node, file, r.field("pole_region."));
   g.reject_unknown(kRegionKeys);
   if (g.has("disk_center")) o.region.disk_center = g.number("disk_center");
@@ -177,7 +193,8 @@ void read_objective(const BlockReader& r, const std::string& file, ObserverProbl
     if (!(*o.region.disk_radius > 0.0)) g.fail("disk_radius", "must be > 0");
   }
   if (o.region.disk_center.has_value() != o.region.disk_radius.has_value())
-    g.fail(o.region.disk_center ? "disk_center" : "disk_radius", "a disk needs both disk_center and disk_radius");
+    g.fail(o.region.disk_center ? "disk_center" : "disk_radius",
+           "a disk needs both disk_center and disk_radius");
   if (g.has("sector_half_angle_deg")) {
     o.region.sector_half_angle_deg = g.number("sector_half_angle_deg");
     const double th = *o.region.sector_half_angle_deg;
@@ -189,33 +206,47 @@ void read_objective(const BlockReader& r, const std::string& file, ObserverProbl
 
 const std::vector<SpecKey>& observer_spec_keys() {
   static const std::vector<SpecKey> keys = {
-      {"model", "takeoff | takeoff-printed | custom", "takeoff (custom when A, B, C or E is given)", "-",
-       "take-off model (58)-(60) with the corrected A (ERRATA 12-13), the same with A as printed in (59), or your own A, B, C, E"},
+      {"model", "takeoff, takeoff-printed or custom", "takeoff (custom when A, B, C or E is given)",
+       "-",
+       "take-off model (58)-(60) with the corrected A (ERRATA 12-13), the same with A as printed "
+       "in (59), or your own A, B, C, E"},
       {"A", "matrix n x n", "take-off model", "1/s", "state matrix of (44); custom models only"},
       {"B", "matrix n x m", "take-off model", "-", "input matrix of (44); custom models only"},
-      {"C", "matrix p x n", "take-off model (I2)", "-", "output matrix of (44), y = C x; custom models only"},
-      {"E", "matrix n x r", "take-off model ([0; 1])", "-", "fault distribution matrix of (44); custom models only"},
+      {"C", "matrix p x n", "take-off model (I2)", "-",
+       "output matrix of (44), y = C x; custom models only"},
+      {"E", "matrix n x r", "take-off model ([0; 1])", "-",
+       "fault distribution matrix of (44); custom models only"},
       {"gamma", "number or matrix r x r", fmt(kDefaultGamma), "-",
-       "learning rate Gamma of the fault law (49), symmetric positive definite; a number g means g I. Measured with ||E^T P E|| = 1"},
-      {"sigma", "number", fmt(kDefaultSigma), "1/s", "integral weight of the fast law df^/dt = -Gamma F (de_y/dt + sigma e_y)"},
-      {"law", "adaptive | fast", "adaptive", "-", "fault law: (49) for constant faults, or the fast proportional-integral law"},
-      {"objective", "feasibility | decay_rate | min_gain", "decay_rate", "-",
-       "what the LMI design optimises: any solution, the largest decay rate inside the disk, or the smallest ||Y||"},
+       "learning rate Gamma of the fault law (49), symmetric positive definite; a number g means g "
+       "I. Its scale is the design's, normalised to norm(E^T P E) = 1"},
+      {"sigma", "number", fmt(kDefaultSigma), "1/s",
+       "integral weight of the fast law df^/dt = -Gamma F (de_y/dt + sigma e_y)"},
+      {"law", "adaptive or fast", "adaptive", "-",
+       "fault law: (49) for constant faults, or the fast proportional-integral law"},
+      {"objective", "feasibility, decay_rate or min_gain", "decay_rate", "-",
+       "what the LMI design optimises: any solution, the largest decay rate inside the disk, or "
+       "the smallest norm of Y"},
       {"decay_rate", "number", fmt(kDefaultDecayRate), "1/s",
-       "least decay rate alpha of the estimation error (He(P A - Y C) + 2 alpha P < 0); imposed by every objective when > 0"},
+       "least decay rate alpha of the estimation error (He(P A - Y C) + 2 alpha P < 0); imposed by "
+       "every objective when > 0"},
       {"pole_region", "map", "disk and sector below", "-",
-       "LMI region for eig(A - L C) (Chilali-Gahinet); giving it replaces the default, {} removes it"},
-      {"pole_region.disk_center", "number", fmt(kDefaultDiskCenter), "rad/s", "center of the disk on the real axis"},
-      {"pole_region.disk_radius", "number", fmt(kDefaultDiskRadius), "rad/s", "radius of the disk (> 0)"},
+       "LMI region for eig(A - L C) (Chilali-Gahinet); giving it replaces the default, {} removes "
+       "it"},
+      {"pole_region.disk_center", "number", fmt(kDefaultDiskCenter), "rad/s",
+       "center of the disk on the real axis"},
+      {"pole_region.disk_radius", "number", fmt(kDefaultDiskRadius), "rad/s",
+       "radius of the disk (> 0)"},
       {"pole_region.sector_half_angle_deg", "number", fmt(kDefaultSectorHalfAngleDeg), "deg",
-       "half-angle of the sector about the negative real axis, in (0, 90); damping ratio >= cos(angle)"},
+       "half-angle of the sector about the negative real axis, in (0, 90); damping ratio >= "
+       "cos(angle)"},
   };
   return keys;
 }
 
 ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::string& file) {
   if (!block || block.IsNull()) return takeoff_problem();
-  if (!block.IsMap()) throw InputError(file, block.Mark().line + 1, "observer", "must be a map of keys");
+  if (!block.IsMap())
+    throw InputError(file, block.Mark().line + 1, "observer", "must be a map of keys");
   const BlockReader r(block, file, "observer.");
   r.reject_unknown(kTopKeys);
   ObserverProblem p;

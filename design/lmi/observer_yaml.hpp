@@ -15,20 +15,20 @@
 // ("observer.<key>"); an unknown key comes with the closest known one.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "design/lmi/observer_problem.hpp"
 
 namespace rotorforge::observer {
 
 struct SpecKey {
-  std::string key;            // "gamma", "pole_region.disk_center", ...
+  std::string key;  // "gamma", "pole_region.disk_center", ...
   std::string type;
   std::string default_value;
-  std::string unit;           // "-" when dimensionless
+  std::string unit;  // "-" when dimensionless
   std::string meaning;
 };
 

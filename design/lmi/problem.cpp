@@ -13,8 +13,8 @@ void require_zero(double zero) {
 
 // Asymmetry beyond rounding is a mistake in how the LMI was written, not a solver matter.
 void require_symmetric(const AffineExpr& e, const std::string& name) {
-  if (e.rows() != e.cols())
-    throw std::invalid_argument("lmi: constraint '" + name + "' is not square");
+  if (e.rows() != e.cols() || e.rows() == 0)
+    throw std::invalid_argument("lmi: constraint '" + name + "' is not square or is empty");
   auto asymmetric = [](const Eigen::MatrixXd& m) {
     const double scale = 1.0 + m.cwiseAbs().maxCoeff();
     return (m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale;
@@ -46,17 +46,22 @@ Constraint operator<(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs 
 Constraint operator<=(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs - rhs <= 0.0; }
 Constraint operator>(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs - rhs > 0.0; }
 Constraint operator>=(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs - rhs >= 0.0; }
-Equality operator==(const AffineExpr& lhs, const AffineExpr& rhs) { return Equality{lhs - rhs, ""}; }
+Equality operator==(const AffineExpr& lhs, const AffineExpr& rhs) {
+  return Equality{lhs - rhs, ""};
+}
 
 MatrixVar Problem::add_variable(int rows, int cols, bool symmetric, std::string name) {
-  if (rows <= 0 || cols <= 0) throw std::invalid_argument("lmi: variable " + name + " has no entries");
+  if (rows <= 0 || cols <= 0)
+    throw std::invalid_argument("lmi: variable " + name + " has no entries");
   MatrixVar v(scalar_count_, rows, cols, symmetric, std::move(name));
   scalar_count_ += v.scalar_count();
   variables_.push_back(v);
   return v;
 }
 
-MatrixVar Problem::symmetric(int n, std::string name) { return add_variable(n, n, true, std::move(name)); }
+MatrixVar Problem::symmetric(int n, std::string name) {
+  return add_variable(n, n, true, std::move(name));
+}
 
 MatrixVar Problem::full(int rows, int cols, std::string name) {
   return add_variable(rows, cols, false, std::move(name));

@@ -1,8 +1,7 @@
 #include "design/lmi/solve.hpp"
 
-#include <chrono>
-
 #include <Eigen/Eigenvalues>
+#include <chrono>
 
 #include "design/lmi/standard_form.hpp"
 
@@ -16,7 +15,8 @@ bool constant_blocks_hold(const StandardForm& sf) {
     const Eigen::MatrixXd g = Eigen::Map<const Eigen::MatrixXd>(b.constant.data(), b.size, b.size);
     const Eigen::MatrixXd sym = 0.5 * (g + g.transpose());
     const double scale = 1.0 + sym.cwiseAbs().maxCoeff();
-    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues().minCoeff() < -1e-12 * scale)
+    if (Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(sym).eigenvalues().minCoeff() <
+        -1e-12 * scale)
       return false;
   }
   return true;

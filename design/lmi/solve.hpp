@@ -18,8 +18,8 @@ struct SolveOptions {
 
 struct Solution {
   Status status = Status::other_failure;
-  Eigen::VectorXd x;         // every unknown of the problem (empty without a solution)
-  double objective = 0.0;    // the objective as posed (maximised ones not negated)
+  Eigen::VectorXd x;       // every unknown of the problem (empty without a solution)
+  double objective = 0.0;  // the objective as posed (maximised ones not negated)
   double solve_seconds = 0.0;
 
   bool ok() const { return has_solution(status); }

@@ -12,6 +12,8 @@ constexpr double kRelativeZero = 1e-13;
 // An equality system whose least-squares residual exceeds this has no solution.
 constexpr double kEqualityTolerance = 1e-9;
 
+double max_abs(const Eigen::MatrixXd& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
+
 Eigen::VectorXd vec(const Eigen::MatrixXd& m) {
   return Eigen::Map<const Eigen::VectorXd>(m.data(), m.size());
 }
@@ -63,7 +65,7 @@ LmiBlock reduce_constraint(const Constraint& c, const StandardForm& sf, double m
       (c.strict ? margin : 0.0) * Eigen::MatrixXd::Identity(b.size, b.size);
   b.constant = vec(s * c.lhs.constant() - shift) + full * sf.x0;
   b.coefficients = full * sf.N;
-  const double zero = kRelativeZero * (1.0 + b.coefficients.cwiseAbs().maxCoeff());
+  const double zero = kRelativeZero * (1.0 + max_abs(b.coefficients));
   b.coefficients = (b.coefficients.array().abs() <= zero).select(0.0, b.coefficients);
   return b;
 }
@@ -73,10 +75,10 @@ LmiBlock reduce_constraint(const Constraint& c, const StandardForm& sf, double m
 void drop_unused(StandardForm& sf) {
   const int n = static_cast<int>(sf.N.cols());
   std::vector<int> keep;
-  const double zero = kRelativeZero * (1.0 + sf.cost.cwiseAbs().maxCoeff());
+  const double zero = kRelativeZero * (1.0 + max_abs(sf.cost));
   for (int i = 0; i < n; ++i) {
     bool used = false;
-    for (const auto& b : sf.blocks) used = used || b.coefficients.col(i).cwiseAbs().maxCoeff() > 0.0;
+    for (const auto& b : sf.blocks) used = used || max_abs(b.coefficients.col(i)) > 0.0;
     if (used)
       keep.push_back(i);
     else if (std::abs(sf.cost(i)) > zero)
@@ -85,13 +87,15 @@ void drop_unused(StandardForm& sf) {
   if (static_cast<int>(keep.size()) == n) return;
   auto select = [&](const Eigen::MatrixXd& m) {
     Eigen::MatrixXd out(m.rows(), static_cast<Eigen::Index>(keep.size()));
-    for (std::size_t j = 0; j < keep.size(); ++j) out.col(static_cast<Eigen::Index>(j)) = m.col(keep[j]);
+    for (std::size_t j = 0; j < keep.size(); ++j)
+      out.col(static_cast<Eigen::Index>(j)) = m.col(keep[j]);
     return out;
   };
   sf.N = select(sf.N);
   for (auto& b : sf.blocks) b.coefficients = select(b.coefficients);
   Eigen::VectorXd cost(static_cast<Eigen::Index>(keep.size()));
-  for (std::size_t j = 0; j < keep.size(); ++j) cost(static_cast<Eigen::Index>(j)) = sf.cost(keep[j]);
+  for (std::size_t j = 0; j < keep.size(); ++j)
+    cost(static_cast<Eigen::Index>(j)) = sf.cost(keep[j]);
   sf.cost = cost;
 }
 

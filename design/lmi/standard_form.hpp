@@ -8,10 +8,9 @@
 // also makes the problem smaller. Theorem 4.1's E^T P = F C (eq. 51) is such an equality.
 #pragma once
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "design/lmi/problem.hpp"
 

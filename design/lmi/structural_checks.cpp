@@ -1,10 +1,9 @@
 #include "design/lmi/structural_checks.hpp"
 
-#include <complex>
-#include <sstream>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <complex>
+#include <sstream>
 
 namespace rotorforge::observer {
 
@@ -17,20 +16,27 @@ std::string shape(const Eigen::MatrixXd& m) {
 std::vector<std::string> dimension_mismatches(const ObserverProblem& p) {
   std::vector<std::string> out;
   const auto n = p.A.rows();
-  if (n == 0 || p.A.cols() != n) out.push_back("A must be square and non-empty, it is " + shape(p.A));
-  if (p.B.rows() != n) out.push_back("B must have " + std::to_string(n) + " rows (A is " + shape(p.A) + "), it is " + shape(p.B));
+  if (n == 0 || p.A.cols() != n)
+    out.push_back("A must be square and non-empty, it is " + shape(p.A));
+  if (p.B.rows() != n)
+    out.push_back("B must have " + std::to_string(n) + " rows (A is " + shape(p.A) + "), it is " +
+                  shape(p.B));
   if (p.C.rows() == 0 || p.C.cols() != n)
-    out.push_back("C must have " + std::to_string(n) + " columns and at least one row, it is " + shape(p.C));
+    out.push_back("C must have " + std::to_string(n) + " columns and at least one row, it is " +
+                  shape(p.C));
   if (p.E.rows() != n || p.E.cols() == 0)
-    out.push_back("E must have " + std::to_string(n) + " rows and at least one column, it is " + shape(p.E));
+    out.push_back("E must have " + std::to_string(n) + " rows and at least one column, it is " +
+                  shape(p.E));
   const auto r = p.E.cols();
   if (p.Gamma.rows() != r || p.Gamma.cols() != r)
-    out.push_back("Gamma must be " + std::to_string(r) + "x" + std::to_string(r) + " (E has " + std::to_string(r) + " columns), it is " + shape(p.Gamma));
+    out.push_back("Gamma must be " + std::to_string(r) + "x" + std::to_string(r) + " (E has " +
+                  std::to_string(r) + " columns), it is " + shape(p.Gamma));
   return out;
 }
 
 // Modes of A with Re(lambda) >= 0 that C does not see: rank [lambda I - A; C] < n.
-std::vector<std::complex<double>> undetectable_modes(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c) {
+std::vector<std::complex<double>> undetectable_modes(const Eigen::MatrixXd& a,
+                                                     const Eigen::MatrixXd& c) {
   const auto n = a.rows();
   const double scale = 1.0 + a.norm() + c.norm();
   std::vector<std::complex<double>> out;
@@ -52,7 +58,8 @@ std::string format_modes(const std::vector<std::complex<double>>& modes) {
   for (std::size_t i = 0; i < modes.size(); ++i) {
     if (i) s << ", ";
     s << modes[i].real();
-    if (modes[i].imag() != 0.0) s << (modes[i].imag() > 0 ? "+" : "-") << std::abs(modes[i].imag()) << "i";
+    if (modes[i].imag() != 0.0)
+      s << (modes[i].imag() > 0 ? "+" : "-") << std::abs(modes[i].imag()) << "i";
   }
   return s.str();
 }
@@ -79,26 +86,27 @@ std::vector<Condition> structural_conditions(const ObserverProblem& p) {
 
   const Eigen::MatrixXd gs = 0.5 * (p.Gamma + p.Gamma.transpose());
   const bool gamma_symmetric = (p.Gamma - gs).norm() <= 1e-12 * (1.0 + gs.norm());
-  const double gamma_min = gamma_symmetric
-                               ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gs).eigenvalues().minCoeff()
-                               : -1.0;
+  const double gamma_min =
+      gamma_symmetric ? Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gs).eigenvalues().minCoeff()
+                      : -1.0;
   out.push_back(make_condition(
-      "gamma_positive_definite", "the learning rate Gamma is symmetric positive definite (Theorem 4.1)",
-      gamma_min, Relation::greater, 0.0,
+      "gamma_positive_definite",
+      "the learning rate Gamma is symmetric positive definite (Theorem 4.1)", gamma_min,
+      Relation::greater, 0.0,
       gamma_symmetric ? "Gamma has a non-positive eigenvalue; the fault law (49) needs Gamma > 0"
                       : "Gamma is not symmetric; the fault law (49) needs a symmetric Gamma > 0"));
   if (p.law == Law::fast)
-    out.push_back(make_condition("sigma_positive", "the fast law's integral weight sigma is positive",
-                                 p.sigma, Relation::greater, 0.0,
-                                 "sigma must be positive: the fast law integrates sigma e_y"));
+    out.push_back(make_condition(
+        "sigma_positive", "the fast law's integral weight sigma is positive", p.sigma,
+        Relation::greater, 0.0, "sigma must be positive: the fast law integrates sigma e_y"));
 
   const int r = static_cast<int>(p.E.cols());
   const int rank_e = numerical_rank(p.E);
-  out.push_back(make_condition(
-      "fault_directions_independent", "rank(E) equals the number of faults r", rank_e,
-      Relation::equal, r,
-      "rank(E) = " + std::to_string(rank_e) + " < r = " + std::to_string(r) +
-          ": some combination of faults moves no state, so it cannot be estimated"));
+  out.push_back(
+      make_condition("fault_directions_independent", "rank(E) equals the number of faults r",
+                     rank_e, Relation::equal, r,
+                     "rank(E) = " + std::to_string(rank_e) + " < r = " + std::to_string(r) +
+                         ": some combination of faults moves no state, so it cannot be estimated"));
   const int rank_ce = numerical_rank(p.C * p.E);
   out.push_back(make_condition(
       "rank_CE", "rank(CE) = rank(E), needed for E^T P = F C with P > 0", rank_ce, Relation::equal,

@@ -9,9 +9,8 @@
 //                   makes A - L C stable and (51) is infeasible
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 #include "design/lmi/condition.hpp"
 #include "design/lmi/observer_problem.hpp"

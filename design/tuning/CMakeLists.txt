@@ -9,6 +9,7 @@ add_library(rotorforge_tuning STATIC
   tracked_objective.cpp
   nlopt_stages.cpp
   finite_differences.cpp
+  ipopt_status.cpp
   ipopt_refinement.cpp
   tuner.cpp
   tuning_output.cpp

@@ -6,11 +6,13 @@ namespace rotorforge::tuning {
 
 Evaluator::Evaluator(const spec::Spec& spec, const std::vector<sim::Scenario>& scenarios,
                      const DecisionSpace& space, const CostSettings& cost, runs::ControllerKind controller,
-                     ThreadPool& pool)
+                     ThreadPool& pool, const runs::TakeoffObserverGains* observer)
     : spec_(spec), scenarios_(scenarios), space_(space), cost_(cost), pool_(pool) {
   run_options_.controller = controller;
   run_options_.plant = spec.plant;
   run_options_.record_trace = false;  // the metrics are all the cost needs
+  observed_options_ = run_options_;
+  observed_options_.observer = observer;
 }
 
 PointResult Evaluator::evaluate(const std::vector<double>& x) const {
@@ -26,9 +28,12 @@ std::vector<PointResult> Evaluator::evaluate_batch(const std::vector<std::vector
   std::vector<ScenarioCost> runs(xs.size() * S);
   pool_.run(runs.size(), [&](std::size_t job) {
     const std::size_t p = job / S, s = job % S;
-    const sim::SimulationResult r = runs::run_scenario(spec_, gains[p], scenarios_[s], run_options_);
-    runs[job] = scenario_cost(r.metrics, scenarios_[s].duration, cost_);
-    runs[job].scenario = scenarios_[s].name;
+    const sim::Scenario& sc = scenarios_[s];
+    const bool faulty = sc.fault.kind != sim::FaultSpec::Kind::kNone;
+    const sim::SimulationResult r =
+        runs::run_scenario(spec_, gains[p], sc, faulty ? observed_options_ : run_options_);
+    runs[job] = scenario_cost(r.metrics, sc.duration, cost_);
+    runs[job].scenario = sc.name;
   });
   simulations_ += static_cast<long>(runs.size());
 

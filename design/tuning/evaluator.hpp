@@ -27,9 +27,12 @@ struct PointResult {
 class Evaluator {
  public:
   // The spec supplies the vehicle, the simulation settings, the switching function and the
-  // gains that are not searched. All references must outlive the evaluator.
+  // gains that are not searched. Scenarios with a thrust fault fly with `observer` when one
+  // is given (the fault observer of Section IV), as `rotorforge simulate` flies them. All
+  // references must outlive the evaluator.
   Evaluator(const spec::Spec& spec, const std::vector<sim::Scenario>& scenarios, const DecisionSpace& space,
-            const CostSettings& cost, runs::ControllerKind controller, ThreadPool& pool);
+            const CostSettings& cost, runs::ControllerKind controller, ThreadPool& pool,
+            const runs::TakeoffObserverGains* observer = nullptr);
 
   PointResult evaluate(const std::vector<double>& x) const;
   // All points' runs in one parallel batch; results in the points' order.
@@ -45,7 +48,7 @@ class Evaluator {
   const std::vector<sim::Scenario>& scenarios_;
   const DecisionSpace& space_;
   CostSettings cost_;
-  runs::RunOptions run_options_;
+  runs::RunOptions run_options_, observed_options_;
   ThreadPool& pool_;
   mutable long simulations_ = 0;
 };

@@ -40,7 +40,4 @@ RefinementReport refine_with_ipopt(const Evaluator& smoothed, const DecisionSpac
                                    const std::vector<double>& x0, const RefinementSettings& settings,
                                    const std::function<void(int, double)>& on_iteration);
 
-// The name of an Ipopt ApplicationReturnStatus value ("Solve_Succeeded", ...).
-std::string ipopt_status_name(int status);
-
 }  // namespace rotorforge::tuning

@@ -41,6 +41,48 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+[[noreturn]] void throw_no_stable_point(const PointResult& start, long evaluations) {
+  std::string why = "every one of the " + std::to_string(evaluations) +
+                    " evaluated gain sets let at least one scenario diverge";
+  for (const ScenarioCost& c : start.scenarios)
+    if (c.diverged) {
+      why += " (at the start gains: " + c.scenario + " at t = " + std::to_string(c.divergence_time) + " s, " +
+             c.divergence_reason + ")";
+      break;
+    }
+  throw NoSolution("tuning", why + "; widen or move tuning.bounds, or check the scenarios");
+}
+
+// Step 5: Ipopt from res.x on the smoothed cost; its answer replaces res.x and res.final
+// only when, flown as it ships (the spec's switching, the unsmoothed cost), it is feasible
+// and lower.
+void refine(TuningResult& res, const Evaluator& ev, const Evaluator& smoothed, const DecisionSpace& space,
+            const spec::TuningSettings& t, const std::function<void()>& on_iteration) {
+  IpoptOutcome& ip = res.ipopt;
+  const RefinementSettings rs{t.ipopt_iterations, t.peak_tilt_limit, t.peak_rotor_speed_limit};
+  const RefinementReport rr = refine_with_ipopt(smoothed, space, res.x, rs, [&](int, double) { on_iteration(); });
+  ip.ran = true;
+  ip.status = rr.status;
+  ip.iterations = rr.iterations;
+  ip.smoothed_start_cost = rr.start_cost;
+  ip.smoothed_final_cost = rr.final_cost;
+  ip.point_evaluations = rr.point_evaluations;
+  ip.gradient_evaluations = rr.gradient_evaluations;
+  const PointResult check = ev.evaluate(rr.x);
+  ip.cost_after = check.cost;
+  ip.peak_tilt = check.peak_tilt;
+  ip.peak_rotor_speed = check.peak_rotor_speed;
+  ip.feasible = check.stable && check.peak_tilt <= t.peak_tilt_limit &&
+                (t.peak_rotor_speed_limit <= 0 || check.peak_rotor_speed <= t.peak_rotor_speed_limit);
+  ip.accepted = ip.feasible && check.cost < res.final.cost;
+  if (ip.accepted) {
+    ip.improvement = res.final.cost - check.cost;
+    ip.relative_improvement = res.final.cost > 0 ? ip.improvement / res.final.cost : 0.0;
+    res.x = rr.x;
+    res.final = check;
+  }
+}
+
 }  // namespace
 
 runs::ControllerKind controller_for(const DecisionSpace& space, const std::string& file, int line) {
@@ -53,7 +95,15 @@ runs::ControllerKind controller_for(const DecisionSpace& space, const std::strin
   return backstepping ? runs::ControllerKind::kBackstepping : runs::ControllerKind::kBsmc;
 }
 
-TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningProgress&)>& progress) {
+bool needs_observer(const spec::Spec& spec) {
+  for (const std::string& name : spec.tuning.scenarios)
+    if (const sim::Scenario* s = sim::find_scenario(spec.scenarios, name))
+      if (s->fault.kind != sim::FaultSpec::Kind::kNone) return true;
+  return false;
+}
+
+TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningProgress&)>& progress,
+                  const runs::TakeoffObserverGains* observer) {
   const Clock::time_point t0 = Clock::now();
   const spec::TuningSettings& t = spec.tuning;
   check_settings(t, spec.file);
@@ -69,12 +119,12 @@ TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningP
 
   ThreadPool pool(t.threads);
   res.threads = pool.size();
-  const Evaluator ev(spec, res.scenarios, space, cost, res.controller, pool);
+  const Evaluator ev(spec, res.scenarios, space, cost, res.controller, pool, observer);
 
   // The smoothed cost of the refinement: the spec's law with sign replaced by tanh.
   spec::Spec smooth_spec = spec;
   if (smooth_spec.controller.switching == Switching::kSign) smooth_spec.controller.switching = Switching::kTanh;
-  const Evaluator smoothed(smooth_spec, res.scenarios, space, cost, res.controller, pool);
+  const Evaluator smoothed(smooth_spec, res.scenarios, space, cost, res.controller, pool, observer);
   const bool use_ipopt = t.ipopt && t.ipopt_iterations > 0;
 
   // Progress: the remaining time is estimated from the time per simulation so far and the
@@ -83,22 +133,20 @@ TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningP
   const double S = static_cast<double>(res.scenarios.size());
   const double planned = S * (static_cast<double>(t.budget) +
                               (use_ipopt ? t.ipopt_iterations * (2.0 * static_cast<double>(space.size()) + 3) : 0.0));
-  TrackedObjective* tracked = nullptr;
   bool refining = false;
-  auto report = [&]() {
+  auto report = [&](const TrackedObjective& o) {
     if (!progress) return;
     TuningProgress p;
-    p.stage = refining ? "ipopt" : tracked->stage();
-    p.evaluations = tracked->evaluations();
+    p.stage = refining ? "ipopt" : o.stage();
+    p.evaluations = o.evaluations();
     p.budget = t.budget;
-    p.best_cost = tracked->best() ? tracked->best()->result.cost : NAN;
+    p.best_cost = o.best() ? o.best()->result.cost : NAN;
     p.elapsed_s = seconds_since(t0);
     const double done = static_cast<double>(ev.simulations() + smoothed.simulations());
     p.remaining_s = done > 0 ? std::max(0.0, p.elapsed_s / done * (planned - done)) : 0.0;
     progress(p);
   };
-  TrackedObjective objective(ev, t.budget, report);
-  tracked = &objective;
+  TrackedObjective objective(ev, t.budget, [&] { report(objective); });
 
   // The start point: the spec's gains, clamped into the bounds.
   res.start_gains = spec.controller.gains;
@@ -117,50 +165,17 @@ TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningP
   res.history = objective.history();
 
   const EvaluatedPoint* best = objective.best_stable();
-  if (!best) {
-    std::string why = "every one of the " + std::to_string(objective.evaluations()) +
-                      " evaluated gain sets let at least one scenario diverge";
-    for (const ScenarioCost& c : res.start.scenarios)
-      if (c.diverged) {
-        why += " (at the start gains: " + c.scenario + " at t = " + std::to_string(c.divergence_time) + " s, " +
-               c.divergence_reason + ")";
-        break;
-      }
-    throw NoSolution("tuning", why + "; widen or move tuning.bounds, or check the scenarios");
-  }
+  if (!best) throw_no_stable_point(res.start, objective.evaluations());
   res.x = best->x;
   res.final = best->result;
 
-  IpoptOutcome& ip = res.ipopt;
-  ip.switching = switching_name(smooth_spec.controller.switching);
-  ip.cost_before = res.final.cost;
+  res.ipopt.switching = switching_name(smooth_spec.controller.switching);
+  res.ipopt.cost_before = res.final.cost;
   if (!use_ipopt) {
-    ip.skipped_because = !t.ipopt ? "tuning.ipopt is false" : "tuning.ipopt_iterations is 0";
+    res.ipopt.skipped_because = !t.ipopt ? "tuning.ipopt is false" : "tuning.ipopt_iterations is 0";
   } else {
     refining = true;
-    const RefinementSettings rs{t.ipopt_iterations, t.peak_tilt_limit, t.peak_rotor_speed_limit};
-    const RefinementReport rr = refine_with_ipopt(smoothed, space, res.x, rs, [&](int, double) { report(); });
-    ip.ran = true;
-    ip.status = rr.status;
-    ip.iterations = rr.iterations;
-    ip.smoothed_start_cost = rr.start_cost;
-    ip.smoothed_final_cost = rr.final_cost;
-    ip.point_evaluations = rr.point_evaluations;
-    ip.gradient_evaluations = rr.gradient_evaluations;
-    // Judged as it ships: the spec's own switching, the unsmoothed cost.
-    const PointResult check = ev.evaluate(rr.x);
-    ip.cost_after = check.cost;
-    ip.peak_tilt = check.peak_tilt;
-    ip.peak_rotor_speed = check.peak_rotor_speed;
-    ip.feasible = check.stable && check.peak_tilt <= t.peak_tilt_limit &&
-                  (t.peak_rotor_speed_limit <= 0 || check.peak_rotor_speed <= t.peak_rotor_speed_limit);
-    ip.accepted = ip.feasible && check.cost < res.final.cost;
-    if (ip.accepted) {
-      ip.improvement = res.final.cost - check.cost;
-      ip.relative_improvement = res.final.cost > 0 ? ip.improvement / res.final.cost : 0.0;
-      res.x = rr.x;
-      res.final = check;
-    }
+    refine(res, ev, smoothed, space, t, [&] { report(objective); });
   }
   res.gains = ev.gains(res.x);
   res.simulations = ev.simulations() + smoothed.simulations();

@@ -70,8 +70,14 @@ struct TuningResult {
 };
 
 // Tunes the gains of spec (spec.tuning says how). InputError for invalid settings (naming
-// the key), NoSolution("tuning") when no evaluated point kept every run bounded.
-TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningProgress&)>& progress = {});
+// the key), NoSolution("tuning") when no evaluated point kept every run bounded. Scenarios
+// with a thrust fault fly with `observer` when given (see needs_observer).
+TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningProgress&)>& progress = {},
+                  const runs::TakeoffObserverGains* observer = nullptr);
+
+// True when a scenario of the tuning set has a thrust fault, so that the caller should
+// design the fault observer and pass it to tune().
+bool needs_observer(const spec::Spec& spec);
 
 // The law the searched gains belong to; InputError naming tuning.parameters for a mix.
 runs::ControllerKind controller_for(const DecisionSpace& space, const std::string& file, int line);

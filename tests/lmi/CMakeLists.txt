@@ -11,4 +11,7 @@ add_executable(rotorforge_lmi_tests
 )
 target_link_libraries(rotorforge_lmi_tests PRIVATE rotorforge_lmi GTest::gtest_main)
 target_compile_options(rotorforge_lmi_tests PRIVATE ${ROTORFORGE_WARNINGS})
+# The observer block's documentation is checked against the key table it was written from.
+target_compile_definitions(rotorforge_lmi_tests PRIVATE
+  ROTORFORGE_OBSERVER_DOC="${PROJECT_SOURCE_DIR}/docs/observer.md")
 gtest_discover_tests(rotorforge_lmi_tests)

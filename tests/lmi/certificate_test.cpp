@@ -1,8 +1,9 @@
 // The certificate, on the paper's own gains (61) and on broken variants of them.
+#include "design/lmi/certificate.hpp"
+
 #include <gtest/gtest.h>
 
 #include "design/lmi/builtin_models.hpp"
-#include "design/lmi/certificate.hpp"
 
 namespace rotorforge::observer {
 namespace {

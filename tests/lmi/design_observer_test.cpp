@@ -1,23 +1,27 @@
 // Observer design: Theorem 4.1 solved with each objective, certified, on the take-off model.
+#include "design/lmi/design_observer.hpp"
+
 #include <gtest/gtest.h>
 
 #include "design/common/errors.hpp"
 #include "design/lmi/builtin_models.hpp"
-#include "design/lmi/design_observer.hpp"
 
 namespace rotorforge::observer {
 namespace {
 
 double spectral_norm(const Eigen::MatrixXd& m) { return m.jacobiSvd().singularValues()(0); }
-double min_eig(const Eigen::MatrixXd& m) { return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues()(0); }
+double min_eig(const Eigen::MatrixXd& m) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues()(0);
+}
 
 void expect_certified(const ObserverDesign& d) {
   EXPECT_TRUE(d.certificate.passed) << d.certificate.first_failure << ": " << d.certificate.reason;
   // The certificate is recomputed here from the returned matrices, not trusted.
   const Certificate again = certify(d.problem, {d.P, d.Y, d.F, d.L}, d.objective_value);
   EXPECT_TRUE(again.passed) << again.first_failure << ": " << again.reason;
-  EXPECT_LT((d.P * d.L - d.Y).norm(), 1e-9 * d.Y.norm());  // L = P^-1 Y (52)
-  EXPECT_NEAR((d.problem.E.transpose() * d.P * d.problem.E).norm(), 1.0, 1e-12);  // the scaling
+  EXPECT_LT((d.P * d.L - d.Y).norm(), 1e-9 * d.Y.norm());                         // L = P^-1 Y (52)
+  // The scaling: the largest eigenvalue of E^T P E is 1.
+  EXPECT_NEAR(spectral_norm(d.problem.E.transpose() * d.P * d.problem.E), 1.0, 1e-12);
 }
 
 TEST(DesignObserver, DefaultDesignCertifiesOnTheCorrectedAndThePrintedModel) {
@@ -28,7 +32,9 @@ TEST(DesignObserver, DefaultDesignCertifiesOnTheCorrectedAndThePrintedModel) {
       const ObserverDesign d = design_observer(q);
       SCOPED_TRACE(p.model + " " + law_name(law));
       expect_certified(d);
-      if (law == Law::fast) EXPECT_NE(d.certificate.find("fast_law_lmi"), nullptr);
+      if (law == Law::fast) {
+        EXPECT_NE(d.certificate.find("fast_law_lmi"), nullptr);
+      }
       // Default objective: well damped (45 degree sector) and faster than 1/s.
       EXPECT_LT(d.certificate.spectral_abscissa, -kDefaultDecayRate);
       EXPECT_LT(d.solve_seconds, 1.0);

@@ -1,12 +1,12 @@
 // The `lmi` command's functions: design to observer.json, and --check of a file.
+#include "design/cli/lmi_command.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
-#include "design/cli/lmi_command.hpp"
 #include "design/common/errors.hpp"
 #include "design/lmi/builtin_models.hpp"
 

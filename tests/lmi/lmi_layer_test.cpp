@@ -26,7 +26,8 @@ TEST(AffineExpr, EvaluatesProductsTransposesHeAndBlocksLikeEigen) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 2; ++j) yv(i, j) = x(Y.index(i, j));
   Eigen::MatrixXd expected(5, 6);
-  expected << A * xv + (A * xv).transpose(), yv * B * 2.0 + A, yv.transpose(), Eigen::MatrixXd::Zero(2, 3);
+  expected << A * xv + (A * xv).transpose(), yv * B * 2.0 + A, yv.transpose(),
+      Eigen::MatrixXd::Zero(2, 3);
   EXPECT_LT((e.value(x) - expected).norm(), 1e-12);
   EXPECT_EQ(p.scalar_count(), 6 + 6);  // symmetric 3x3 has 6 unknowns
   EXPECT_EQ(X.index(0, 2), X.index(2, 0));
@@ -39,7 +40,9 @@ TEST(AffineExpr, TraceAndScaledScalar) {
   Eigen::VectorXd x(4);
   x << 1.0, 2.0, 3.0, -0.5;  // X = [[1, 2], [2, 3]], t = -0.5
   EXPECT_DOUBLE_EQ(trace(AffineExpr(X)).value(x)(0, 0), 4.0);
-  EXPECT_LT((scaled(AffineExpr(t), Eigen::Matrix2d::Identity()).value(x) + 0.5 * Eigen::Matrix2d::Identity()).norm(), 0.0 + 1e-15);
+  const Eigen::MatrixXd t_times_identity =
+      scaled(AffineExpr(t), Eigen::Matrix2d::Identity()).value(x);
+  EXPECT_EQ(t_times_identity, Eigen::MatrixXd(-0.5 * Eigen::Matrix2d::Identity()));
 }
 
 TEST(AffineExpr, RejectsMisuse) {
@@ -58,7 +61,8 @@ TEST(Solve, SmallestTWithAPositiveSemidefiniteMatrix) {
   const MatrixVar t = p.scalar("t");
   Eigen::Matrix2d j;
   j << 0.0, 1.0, 1.0, 0.0;
-  p.add(scaled(AffineExpr(t), Eigen::Matrix2d::Identity()) + AffineExpr(Eigen::MatrixXd(j)) >= 0.0, "psd");
+  p.add(scaled(AffineExpr(t), Eigen::Matrix2d::Identity()) + AffineExpr(Eigen::MatrixXd(j)) >= 0.0,
+        "psd");
   p.minimise(AffineExpr(t));
   const Solution s = solve(p);
   ASSERT_EQ(s.status, Status::success);
@@ -74,7 +78,8 @@ TEST(Solve, LargestEigenvalueAsAnSdp) {
   p.minimise(AffineExpr(t));
   const Solution s = solve(p);
   ASSERT_TRUE(s.ok());
-  EXPECT_NEAR(s.objective, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().maxCoeff(), 1e-6);
+  EXPECT_NEAR(s.objective,
+              Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues().maxCoeff(), 1e-6);
 }
 
 TEST(Solve, EqualitiesAreEliminatedAndHold) {

@@ -1,4 +1,6 @@
 // observer.json: written from a design, read back for `lmi --check`.
+#include "design/lmi/observer_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -6,7 +8,6 @@
 #include "design/common/errors.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/lmi/design_observer.hpp"
-#include "design/lmi/observer_json.hpp"
 
 namespace rotorforge::observer {
 namespace {
@@ -45,7 +46,10 @@ TEST(ObserverJson, RoundTripKeepsEveryMatrixBitForBitAndStillCertifies) {
   EXPECT_EQ(in.objective_value, d.objective_value);
   const Certificate c = certify(in.problem, in.gains, in.objective_value);
   EXPECT_TRUE(c.passed) << c.first_failure << ": " << c.reason;
-  EXPECT_EQ(c.conditions.size(), d.certificate.conditions.size());
+  // Reading L as well adds one condition: L = P^-1 Y (52) against the file's Y.
+  EXPECT_EQ(c.conditions.size(), d.certificate.conditions.size() + 1);
+  ASSERT_NE(c.find("gain_consistent"), nullptr);
+  EXPECT_TRUE(c.find("gain_consistent")->passed);
   EXPECT_TRUE(j["certificate"]["passed"].get<bool>());
   EXPECT_EQ(j["GammaF"][0][1].get<double>(), d.gamma_f()(0, 1));
 }
@@ -62,9 +66,14 @@ TEST(ObserverJson, AcceptsLInsteadOfYAndABuiltinModelName) {
 }
 
 TEST(ObserverJson, MissingOrMalformedFieldsNameTheField) {
-  const json ok = json::parse(R"({"model": "takeoff", "P": [[1, 0], [0, 1]], "Y": [[1, 0], [0, 1]], "F": [[0, 1]]})");
+  const json ok = json::parse(
+      R"({"model": "takeoff", "P": [[1, 0], [0, 1]], "Y": [[1, 0], [0, 1]], "F": [[0, 1]]})");
   EXPECT_NO_THROW(check_input_from_json(ok, "f.json"));
-  auto without = [&](const char* key) { json j = ok; j.erase(key); return j; };
+  auto without = [&](const char* key) {
+    json j = ok;
+    j.erase(key);
+    return j;
+  };
   EXPECT_EQ(field_of([&] { check_input_from_json(without("P"), "f.json"); }), "P");
   EXPECT_EQ(field_of([&] { check_input_from_json(without("F"), "f.json"); }), "F");
   EXPECT_EQ(field_of([&] { check_input_from_json(without("Y"), "f.json"); }), "Y");
@@ -87,7 +96,8 @@ TEST(ObserverJson, MissingOrMalformedFieldsNameTheField) {
 
 TEST(ObserverJson, SyntaxErrorsGiveTheLine) {
   const std::string path = ::testing::TempDir() + "broken_observer.json";
-  std::ofstream(path) << "{\n  \"P\": [[1, 0],\n  [0, 1]]\n  \"F\": [[0, 1]]\n}\n";  // missing comma
+  std::ofstream(path)
+      << "{\n  \"P\": [[1, 0],\n  [0, 1]]\n  \"F\": [[0, 1]]\n}\n";  // missing comma
   try {
     read_check_input(path);
     FAIL() << "malformed JSON accepted";

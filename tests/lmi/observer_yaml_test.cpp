@@ -1,12 +1,15 @@
 // The spec's observer block.
+#include "design/lmi/observer_yaml.hpp"
+
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "design/common/errors.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/lmi/did_you_mean.hpp"
-#include "design/lmi/observer_yaml.hpp"
 
 namespace rotorforge::observer {
 namespace {
@@ -69,7 +72,8 @@ TEST(ObserverYaml, UnknownKeysNameKeyLineAndTheClosestKnownKey) {
   EXPECT_EQ(e.field(), "observer.sigmaa");
   EXPECT_NE(std::string(e.what()).find("did you mean 'sigma'"), std::string::npos) << e.what();
 
-  const InputError nested = error_of("observer:\n  pole_region:\n    disk_centre: -2\n    disk_radius: 1\n");
+  const InputError nested =
+      error_of("observer:\n  pole_region:\n    disk_centre: -2\n    disk_radius: 1\n");
   EXPECT_EQ(nested.line(), 3);
   EXPECT_EQ(nested.field(), "observer.pole_region.disk_centre");
   EXPECT_NE(std::string(nested.what()).find("did you mean 'disk_center'"), std::string::npos);
@@ -85,18 +89,23 @@ TEST(ObserverYaml, BadValuesNameKeyAndLine) {
   EXPECT_EQ(error_of("observer:\n  law: quick\n").field(), "observer.law");
   EXPECT_EQ(error_of("observer:\n  objective: fastest\n").field(), "observer.objective");
   EXPECT_EQ(error_of("observer:\n\n  gamma: -2\n").line(), 3);
-  EXPECT_EQ(error_of("observer:\n  gamma: [[1, 2], [2, 1]]\n").field(), "observer.gamma");  // wrong size
+  EXPECT_EQ(error_of("observer:\n  gamma: [[1, 2], [2, 1]]\n").field(),
+            "observer.gamma");  // wrong size
   EXPECT_EQ(error_of("observer:\n  pole_region: {sector_half_angle_deg: 90}\n").field(),
             "observer.pole_region.sector_half_angle_deg");
-  EXPECT_EQ(error_of("observer:\n  pole_region: {disk_radius: 2}\n").field(), "observer.pole_region.disk_radius");
+  EXPECT_EQ(error_of("observer:\n  pole_region: {disk_radius: 2}\n").field(),
+            "observer.pole_region.disk_radius");
   EXPECT_EQ(error_of("observer:\n  model: takeoff\n  A: [[0, 1], [0, 0]]\n").field(), "observer.A");
   EXPECT_EQ(error_of("observer:\n  model: rocket\n").field(), "observer.model");
-  const InputError ragged = error_of("observer:\n  A: [[0, 1], [0]]\n  B: [[0], [1]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
+  const InputError ragged =
+      error_of("observer:\n  A: [[0, 1], [0]]\n  B: [[0], [1]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
   EXPECT_EQ(ragged.field(), "observer.A");
   EXPECT_EQ(ragged.line(), 2);
-  const InputError missing = error_of("observer:\n  A: [[0, 1], [0, 0]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
+  const InputError missing =
+      error_of("observer:\n  A: [[0, 1], [0, 0]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
   EXPECT_EQ(missing.field(), "observer.B");
-  const InputError shape = error_of("observer:\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\n  C: [[1, 0, 0]]\n  E: [[0], [1]]\n");
+  const InputError shape = error_of(
+      "observer:\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\n  C: [[1, 0, 0]]\n  E: [[0], [1]]\n");
   EXPECT_EQ(shape.field(), "observer.C");
   EXPECT_EQ(shape.line(), 4);
 }
@@ -105,7 +114,8 @@ TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
   std::set<std::string> listed;
   for (const auto& k : observer_spec_keys()) {
     listed.insert(k.key);
-    EXPECT_FALSE(k.type.empty() || k.default_value.empty() || k.unit.empty() || k.meaning.empty()) << k.key;
+    EXPECT_FALSE(k.type.empty() || k.default_value.empty() || k.unit.empty() || k.meaning.empty())
+        << k.key;
   }
   // Every listed key is one the reader accepts: a typo of it is answered with it.
   for (const auto& k : listed) {
@@ -114,11 +124,25 @@ TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
                                  ? "observer:\n  " + k + "x: 1\n"
                                  : "observer:\n  pole_region:\n    " + k.substr(dot + 1) + "x: 1\n";
     const std::string leaf = dot == std::string::npos ? k : k.substr(dot + 1);
-    EXPECT_NE(std::string(error_of(yaml).what()).find("did you mean '" + leaf + "'"), std::string::npos) << k;
+    EXPECT_NE(std::string(error_of(yaml).what()).find("did you mean '" + leaf + "'"),
+              std::string::npos)
+        << k;
   }
   EXPECT_EQ(listed.count("pole_region.disk_center"), 1u);
   EXPECT_EQ(listed.count("sigma"), 1u);
   EXPECT_EQ(listed.size(), 14u);
+}
+
+TEST(ObserverYaml, DocumentationTableMatchesTheKeyTable) {
+  std::ifstream f(ROTORFORGE_OBSERVER_DOC);
+  ASSERT_TRUE(f) << ROTORFORGE_OBSERVER_DOC;
+  std::stringstream doc;
+  doc << f.rdbuf();
+  for (const auto& k : observer_spec_keys()) {
+    const std::string row = "| `" + k.key + "` | " + k.type + " | " + k.default_value + " | " + k.unit +
+                            " | " + k.meaning + " |\n";
+    EXPECT_NE(doc.str().find(row), std::string::npos) << "docs/observer.md lacks or differs in:\n" << row;
+  }
 }
 
 TEST(DidYouMean, PicksTheNearestWithinAFewEdits) {

@@ -1,14 +1,15 @@
 // The runtime fault observer on the linear take-off model (58)-(60): law (49) estimates the
 // constant faults of Fig. 9 and fails on the sine of Fig. 10; the fast PI law tracks the sine.
-#include <cmath>
-#include <limits>
+#include "runtime/fault_observer.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "design/lmi/builtin_models.hpp"
 #include "design/lmi/design_observer.hpp"
-#include "runtime/fault_observer.hpp"
 #include "tests/observer/takeoff_simulation.hpp"
 
 namespace rotorforge {
@@ -47,7 +48,8 @@ TEST(FaultObserver, AdaptiveLawFailsOnASineFaultAndTheFastLawTracksIt) {
   ASSERT_TRUE(testing::configure_from(a, adaptive, kDt));
   ASSERT_TRUE(testing::configure_from(f, fast, kDt));
   const double rms_adaptive =
-      testing::run_takeoff(a, adaptive.problem.A, testing::sine_fault, 30.0, kDt).rms_error_after(10.0);
+      testing::run_takeoff(a, adaptive.problem.A, testing::sine_fault, 30.0, kDt)
+          .rms_error_after(10.0);
   const double rms_fast =
       testing::run_takeoff(f, fast.problem.A, testing::sine_fault, 30.0, kDt).rms_error_after(10.0);
   // The sine's own RMS is 1.5 / sqrt(2) = 1.06: (49) misses about half of it or more.
@@ -134,7 +136,8 @@ TEST(FaultObserver, FloatInstanceFollowsTheDoubleOne) {
   const auto rd = testing::run_takeoff(od, d.problem.A, testing::step_fault, 30.0, kDt);
   const auto rf = testing::run_takeoff(of, d.problem.A, testing::step_fault, 30.0, kDt);
   double worst = 0.0;
-  for (std::size_t i = 0; i < rd.f_hat.size(); ++i) worst = std::max(worst, std::abs(rd.f_hat[i] - rf.f_hat[i]));
+  for (std::size_t i = 0; i < rd.f_hat.size(); ++i)
+    worst = std::max(worst, std::abs(rd.f_hat[i] - rf.f_hat[i]));
   // The float observer carries the climb's altitude (about 350 m after 30 s) and speed
   // (about 45 m/s) to 24 bits, 3e-5 m and 4e-6 m/s: the estimate drifts by about 1e-3.
   EXPECT_LT(worst, 5e-3);

@@ -4,13 +4,12 @@
 #ifndef ROTORFORGE_TESTS_OBSERVER_TAKEOFF_SIMULATION_HPP
 #define ROTORFORGE_TESTS_OBSERVER_TAKEOFF_SIMULATION_HPP
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <functional>
 #include <type_traits>
-#include <vector>
-
-#include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
+#include <vector>
 
 #include "design/lmi/design_observer.hpp"
 #include "runtime/fault_observer.hpp"
@@ -65,7 +64,8 @@ bool configure_from(Obs& obs, const observer::ObserverDesign& d, double dt) {
 template <class Obs>
 FaultRun run_takeoff(Obs& obs, const Eigen::MatrixXd& a, const std::function<double(double)>& fault,
                      double duration, double dt) {
-  using Scalar = typename std::remove_const<typename std::remove_pointer<decltype(obs.fault_estimate())>::type>::type;
+  using Scalar = typename std::remove_const<
+      typename std::remove_pointer<decltype(obs.fault_estimate())>::type>::type;
   Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(3, 3);  // exact ZOH: exp([[A, B], [0, 0]] dt)
   aug.topLeftCorner(2, 2) = a;
   aug(1, 2) = 1.0;

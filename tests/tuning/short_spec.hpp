@@ -45,6 +45,17 @@ tuning:
   return std::string(out.c_str()) + "\n";
 }
 
+// tuning.bounds lines of gains that no sampled law of Section III survives: slopes and
+// switching gains far beyond what a 1 ms sample period can follow (c h >> 2), position
+// gains likewise.
+inline std::string unstable_bounds_yaml() {
+  return "  bounds:\n"
+         "    c: [3000, 5000]\n"
+         "    k: [500, 1000]\n"
+         "    boundary_layer: [0.002, 0.003]\n"
+         "    rho: [2000, 3000]\n";
+}
+
 inline spec::Spec short_spec(const std::string& tuning_overrides = "") {
   return spec::load_spec_text(short_spec_yaml(tuning_overrides), "short.yaml");
 }

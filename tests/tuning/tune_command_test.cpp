@@ -30,8 +30,9 @@ TEST(TuneCommand, WritesGainsHistoryAndPlotAndPrintsJsonOnRequest) {
   EXPECT_TRUE(file["controller"]["command_filter"].contains("frequency"));
   const std::string csv = testing::read_file(tmp.path() / "out" / "history.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), file["evaluations"].get<long>() + 1);
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     EXPECT_TRUE(std::filesystem::exists(tmp.path() / "out" / "convergence.png"));
+  }
   // Not a terminal: no progress updates, only the summary line.
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
   EXPECT_NE(r.err.find("tune: cost"), std::string::npos) << r.err;
@@ -57,6 +58,12 @@ TEST(TuneCommand, BadSettingsExitTwoNamingTheKeyAndWriteNothing) {
   auto r = run_cli("tune " + spec.string() + " -o " + out + " --budget 0");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--budget"), std::string::npos) << r.err;
+  r = run_cli("tune " + spec.string() + " -o " + out + " --threads -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--threads"), std::string::npos) << r.err;
+  r = run_cli("tune " + spec.string() + " -o " + out + " --seed -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
   const auto bad = tmp.write("bad.yaml", testing::short_spec_yaml("  parameters: [k, k_bs]\n"));
   r = run_cli("tune " + bad.string() + " -o " + out);
   EXPECT_EQ(r.code, 2);
@@ -66,9 +73,7 @@ TEST(TuneCommand, BadSettingsExitTwoNamingTheKeyAndWriteNothing) {
 
 TEST(TuneCommand, NoStableGainsExitOneAndLeaveNoOutput) {
   TempDir tmp;
-  const auto spec = tmp.write("unstable.yaml", testing::short_spec_yaml(
-                                                   "  budget: 6\n  bounds:\n    c: [3000, 5000]\n    k: [500, 1000]\n"
-                                                   "    boundary_layer: [0.002, 0.003]\n    rho: [2000, 3000]\n"));
+  const auto spec = tmp.write("unstable.yaml", testing::short_spec_yaml("  budget: 6\n" + testing::unstable_bounds_yaml()));
   const std::string out = (tmp.path() / "out").string();
   const auto r = run_cli("tune " + spec.string() + " -o " + out + " -q");
   EXPECT_EQ(r.code, 1) << r.err;

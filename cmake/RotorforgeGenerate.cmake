@@ -1,0 +1,80 @@
+# rotorforge_generate_controller(<target> SPEC <file> | DESIGN <file>
+#                                [NAMESPACE <ns>] [SCALAR float|double] [HEADER <name>])
+#
+# Generates a controller header at build time with `rotorforge generate` and makes <target>
+# an INTERFACE library whose include directory holds it:
+#
+#   rotorforge_generate_controller(my_ctrl SPEC ${CMAKE_CURRENT_SOURCE_DIR}/quad.yaml
+#                                  NAMESPACE my_ctrl SCALAR float)
+#   target_link_libraries(app PRIVATE my_ctrl)      # then: #include "my_ctrl.hpp"
+#
+# The header is regenerated whenever the spec or design file, or the rotorforge tool,
+# changes. HEADER is the header's file name (default <target>.hpp); NAMESPACE and SCALAR
+# override the spec's codegen block when given. With SPEC, the folder also receives the
+# design.json the header was rendered from. Sets <target>_HEADER (the header's full path)
+# and <target>_DESIGN (design.json, SPEC only) in the caller's scope.
+#
+# Inside the rotorforge build the tool is the `rotorforge` target; in a project that found
+# an installed rotorforge with find_package(rotorforge) it is rotorforge::rotorforge.
+function(rotorforge_generate_controller target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SPEC;DESIGN;NAMESPACE;SCALAR;HEADER" "")
+  if(ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "rotorforge_generate_controller(${target}): unknown arguments ${ARG_UNPARSED_ARGUMENTS}")
+  endif()
+  if((ARG_SPEC AND ARG_DESIGN) OR (NOT ARG_SPEC AND NOT ARG_DESIGN))
+    message(FATAL_ERROR "rotorforge_generate_controller(${target}): give exactly one of SPEC <file> or DESIGN <file>")
+  endif()
+  if(ARG_SCALAR AND NOT ARG_SCALAR MATCHES "^(float|double)$")
+    message(FATAL_ERROR "rotorforge_generate_controller(${target}): SCALAR must be float or double, got ${ARG_SCALAR}")
+  endif()
+
+  if(TARGET rotorforge::rotorforge)
+    set(tool rotorforge::rotorforge)
+  elseif(TARGET rotorforge)
+    set(tool rotorforge)
+  else()
+    message(FATAL_ERROR "rotorforge_generate_controller(${target}): no rotorforge tool; call find_package(rotorforge) first")
+  endif()
+
+  if(ARG_SPEC)
+    set(input ${ARG_SPEC})
+  else()
+    set(input ${ARG_DESIGN})
+  endif()
+  get_filename_component(input ${input} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+  if(NOT ARG_HEADER)
+    set(ARG_HEADER ${target}.hpp)
+  endif()
+
+  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/rotorforge_generated/${target})
+  set(header ${out_dir}/${ARG_HEADER})
+  set(outputs ${header})
+  if(ARG_SPEC)
+    list(APPEND outputs ${out_dir}/design.json)
+  endif()
+  set(options --header ${ARG_HEADER})
+  if(ARG_NAMESPACE)
+    list(APPEND options --namespace ${ARG_NAMESPACE})
+  endif()
+  if(ARG_SCALAR)
+    list(APPEND options --scalar ${ARG_SCALAR})
+  endif()
+
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ${tool} -q generate ${input} -o ${out_dir} ${options}
+    DEPENDS ${input} ${tool} $<TARGET_FILE:${tool}>
+    COMMENT "rotorforge: generating ${ARG_HEADER} for ${target}"
+    VERBATIM)
+  add_custom_target(${target}_generate DEPENDS ${outputs})
+  add_library(${target} INTERFACE)
+  target_include_directories(${target} INTERFACE ${out_dir})
+  target_compile_features(${target} INTERFACE cxx_std_14)
+  # Followed transitively: whatever links ${target} waits for the header.
+  add_dependencies(${target} ${target}_generate)
+
+  set(${target}_HEADER ${header} PARENT_SCOPE)
+  if(ARG_SPEC)
+    set(${target}_DESIGN ${out_dir}/design.json PARENT_SCOPE)
+  endif()
+endfunction()

@@ -1,0 +1,159 @@
+// rotorforge design [SPEC] -o DIR [--no-tune] [--budget N] [--seed S] [--threads T]
+// The end-to-end workflow: observer LMI (when the spec has an observer block) -> tuning (or
+// the spec's fixed gains with --no-tune) -> design.json -> generated header -> verification
+// (every scenario re-simulated with the final gains on the design and the rigid-body
+// plants; the certificate re-checked from design.json's own matrices) -> report.md and its
+// figures. Each stage prints one progress line; a failing stage stops the run with its
+// reason and leaves DIR as it was (everything is staged and moved into place at the end).
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <optional>
+
+#include "codegen/design_file.hpp"
+#include "codegen/design_from_spec.hpp"
+#include "codegen/generate.hpp"
+#include "codegen/observer_from_spec.hpp"
+#include "design/cli/commands.hpp"
+#include "design/cli/common_options.hpp"
+#include "design/cli/design_verification.hpp"
+#include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
+#include "design/lmi/design_observer.hpp"
+#include "design/lmi/observer_json.hpp"
+#include "design/lmi/observer_yaml.hpp"
+#include "design/cli/design_report.hpp"
+#include "design/tuning/progress_line.hpp"
+#include "design/tuning/tuner.hpp"
+#include "design/tuning/tuning_output.hpp"
+
+namespace rotorforge::cli {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void register_design(CLI::App& app, GlobalOptions& g) {
+  struct Options {
+    std::string spec, out;
+    bool no_tune = false;
+    std::optional<long> budget;
+    std::optional<long long> seed;
+    std::optional<int> threads;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* c = app.add_subcommand(
+      "design", "LMI + tuning + code generation + verification: DIR/design.json, the header, DIR/report.md, plots");
+  c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
+  c->add_option("-o,--output", o->out, "Output folder")->required();
+  c->add_flag("--no-tune", o->no_tune, "Keep the spec's gains (skip tuning)");
+  c->add_option("--budget", o->budget, "Tuning evaluations (overrides tuning.budget)");
+  c->add_option("--seed", o->seed, "Tuning seed (overrides tuning.seed)");
+  c->add_option("--threads", o->threads, "Simulation threads, 0: one per core (overrides tuning.threads)");
+  c->callback([o, &g]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto say = [&](const std::string& line) {
+      if (!g.quiet) std::cerr << "design: " << line << "\n";
+    };
+    spec::Spec s = spec::load_spec(o->spec);
+    if (o->budget) {
+      if (*o->budget < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+      s.tuning.budget = *o->budget;
+    }
+    if (o->seed) {
+      if (*o->seed < 0 || *o->seed > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
+      s.tuning.seed = static_cast<std::uint64_t>(*o->seed);
+    }
+    if (o->threads) {
+      if (*o->threads < 0 || *o->threads > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
+      s.tuning.threads = *o->threads;
+    }
+    OutputDir out(o->out);
+    DesignReport rep;
+    rep.spec = &s;
+
+    // 1. Observer LMI (51), certified.
+    std::optional<observer::ObserverDesign> obs;
+    std::optional<runs::TakeoffObserverGains> takeoff;
+    if (s.observer.IsDefined() && !s.observer.IsNull()) {
+      obs = observer::design_observer(observer::observer_problem_from_yaml(s.observer, s.file));
+      rep.observer = &*obs;
+      takeoff = takeoff_observer(s, "");
+      out.stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "[1/5] lmi: %s observer, certified, poles max Re %.4g, %.1f ms",
+                    observer::law_name(obs->problem.law).c_str(), obs->certificate.spectral_abscissa,
+                    1e3 * obs->solve_seconds);
+      say(buf);
+    } else {
+      say("[1/5] lmi: the spec has no observer block; skipped");
+    }
+
+    // 2. Tuning.
+    std::optional<tuning::TuningResult> tuned;
+    ControllerGains<double> gains = s.controller.gains;
+    if (o->no_tune) {
+      say("[2/5] tune: skipped (--no-tune), the spec's gains are used");
+    } else {
+      tuning::ProgressLine line(std::cerr, !g.quiet && ::isatty(STDERR_FILENO));
+      try {
+        tuned = tuning::tune(s, [&](const tuning::TuningProgress& p) { line.update(p); }, takeoff ? &*takeoff : nullptr);
+      } catch (...) {
+        line.finish();
+        throw;
+      }
+      line.finish();
+      gains = tuned->gains;
+      rep.tuning = &*tuned;
+      out.stage("gains.json", tuning::gains_json(*tuned, s).dump(2) + "\n");
+      out.stage("history.csv", tuning::history_csv(*tuned));
+      if (tuning::plot_convergence(out.staging().string())) rep.convergence_plot = "convergence.png";
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "[2/5] tune: cost %.5g -> %.5g in %ld evaluations, %.1f s", tuned->start.cost,
+                    tuned->final.cost, tuned->evaluations, tuned->wall_time_s);
+      say(buf);
+    }
+
+    // 3. design.json and the header.
+    codegen::Design d = codegen::design_from_spec(s, gains);
+    if (obs) d.observer = codegen::observer_design_block(*obs, s.controller.sample_period);
+    const codegen::OutputFiles files = codegen::generated_files(d, s.file, true);
+    for (const auto& [name, content] : files) out.stage(name, content);
+    rep.design_files = files;
+    say("[3/5] generate: design.json and " + d.codegen.header + " (namespace " + d.codegen.name_space + ", " +
+        d.codegen.scalar + ")");
+
+    // 4. Verification.
+    spec::Spec final_spec = s;
+    final_spec.controller.gains = gains;
+    const std::string design_json = files.front().first == "design.json" ? files.front().second : files.back().second;
+    rep.verification = verify_design(final_spec, design_json, takeoff ? &*takeoff : nullptr, out.staging().string());
+    {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "[4/5] verify: %zu runs on the design and rigid-body plants, %d diverged; "
+                    "certificate from design.json: %s",
+                    rep.verification.rows.size(), rep.verification.diverged_runs,
+                    rep.verification.certificate_checked ? (rep.verification.certificate_passed ? "passed" : "FAILED")
+                                                        : "no observer");
+      say(buf);
+    }
+    if (rep.verification.certificate_checked && !rep.verification.certificate_passed)
+      throw NoSolution("certificate", "the observer read back from design.json fails its certificate: " +
+                                          rep.verification.certificate_reason);
+
+    // 5. The report.
+    rep.wall_time_s = seconds_since(t0);
+    out.stage("report.md", design_report_markdown(rep));
+    out.commit();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "[5/5] report: %s/report.md (%.1f s in all)", o->out.c_str(), seconds_since(t0));
+    say(buf);
+  });
+}
+
+}  // namespace rotorforge::cli

@@ -1,0 +1,105 @@
+#include "design/cli/design_verification.hpp"
+
+#include <fstream>
+
+#include "codegen/design_file.hpp"
+#include "design/cli/common_options.hpp"
+#include "design/lmi/certificate.hpp"
+#include "design/lmi/observer_problem.hpp"
+#include "design/report/trajectory_plots.hpp"
+
+namespace rotorforge::cli {
+
+namespace {
+
+Eigen::MatrixXd to_eigen(const codegen::Matrix& m) {
+  Eigen::MatrixXd e(m.rows, m.cols);
+  for (int i = 0; i < m.rows; ++i)
+    for (int j = 0; j < m.cols; ++j) e(i, j) = m.data[static_cast<std::size_t>(i * m.cols + j)];
+  return e;
+}
+
+void write_trace(const std::string& dir, const std::string& name, const sim::Trace& t) {
+  std::ofstream(dir + "/" + name, std::ios::binary) << t.to_csv();
+}
+
+// The scenarios whose figures the report shows (the paper's Figs. 3-8).
+bool plotted(const std::string& name) {
+  return name == "paper-I" || name == "paper-II" || name == "paper-II-filtered" || name == "paper-III" ||
+         name == "climb-step-fault-ftc";
+}
+
+}  // namespace
+
+Verification verify_design(const spec::Spec& final_spec, const std::string& design_json,
+                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir) {
+  Verification v;
+  for (const sim::Scenario& sc : final_spec.scenarios) {
+    std::vector<report::TraceFile> traces;
+    for (model::PlantModel plant : {model::PlantModel::kDesign, model::PlantModel::kRigidBody}) {
+      // A scenario with its own plant (the linear take-off) is flown once.
+      if (sc.plant && plant != model::PlantModel::kDesign) continue;
+      for (runs::ControllerKind k : {runs::ControllerKind::kBsmc, runs::ControllerKind::kBackstepping}) {
+        runs::RunOptions ro;
+        ro.controller = k;
+        ro.plant = plant;
+        ro.record_trace = plotted(sc.name) && plant == model::PlantModel::kDesign;
+        ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? observer : nullptr;
+        const sim::SimulationResult r = runs::run_scenario(final_spec, sc, ro);
+        v.rows.push_back(r.metrics);
+        if (r.metrics.divergence.diverged) ++v.diverged_runs;
+        if (ro.record_trace) {
+          const std::string csv = sc.name + "_" + runs::to_string(k) + ".csv";
+          write_trace(plot_dir, csv, r.trace);
+          traces.push_back({k == runs::ControllerKind::kBsmc ? "BSMC" : "standard backstepping", csv});
+        }
+      }
+    }
+    for (const std::string& f : report::plot_trajectories(plot_dir, sc.name, sc.name + ": " + sc.description, traces))
+      v.plots.push_back(f);
+  }
+
+  // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
+  if (observer) {
+    for (const char* name : {"takeoff-step-fault", "takeoff-sine-fault"}) {
+      const sim::Scenario* sc = sim::find_scenario(final_spec.scenarios, name);
+      if (!sc) continue;
+      std::vector<report::TraceFile> traces;
+      for (const char* law : {"adaptive", "fast"}) {
+        runs::RunOptions ro;
+        const sim::SimulationResult r = run_with_observer(final_spec, *sc, ro, law);
+        FaultEstimationRow row{name, law, r.metrics.fault_rms_error, r.metrics.fault_max_error,
+                               r.metrics.rms_altitude_error, r.metrics.fault_settling_times};
+        v.faults.push_back(row);
+        const std::string csv = std::string(name) + "_" + law + ".csv";
+        write_trace(plot_dir, csv, r.trace);
+        traces.push_back({std::string(law) + " law", csv});
+      }
+      for (const std::string& f : report::plot_fault(plot_dir, name, std::string(name) + ": fault and its estimate", traces))
+        v.plots.push_back(f);
+    }
+  }
+
+  // The certificate, again, from what design.json holds.
+  const codegen::Design d = codegen::read_design_json(design_json, "design.json");
+  if (d.observer) {
+    v.certificate_checked = true;
+    observer::ObserverProblem p;
+    p.A = to_eigen(d.observer->A);
+    p.B = to_eigen(d.observer->B);
+    p.C = to_eigen(d.observer->C);
+    p.E = to_eigen(d.observer->E);
+    p.Gamma = to_eigen(d.observer->Gamma);
+    p.sigma = d.observer->sigma;
+    p.law = *observer::law_from_name(d.observer->law);
+    p.objective.kind = observer::ObjectiveKind::feasibility;
+    observer::ObserverGains gains{to_eigen(d.observer->P), to_eigen(d.observer->Y), to_eigen(d.observer->F),
+                                  to_eigen(d.observer->L)};
+    const observer::Certificate c = observer::certify(p, gains, 0.0);
+    v.certificate_passed = c.passed;
+    v.certificate_reason = c.reason;
+  }
+  return v;
+}
+
+}  // namespace rotorforge::cli

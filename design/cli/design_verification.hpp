@@ -1,0 +1,35 @@
+// The verification stage of `rotorforge design`: every scenario flown again with the final
+// gains, both controllers, on the design and the rigid-body plants; the observer read back
+// from design.json and certified again; the figures of the report drawn from these runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "design/runs/observed_controller.hpp"
+#include "design/sim/metrics.hpp"
+#include "design/spec/spec.hpp"
+
+namespace rotorforge::cli {
+
+struct FaultEstimationRow {
+  std::string scenario, law;
+  double rms_error = 0, max_error = 0, rms_altitude_error = 0;
+  std::vector<double> settling_times;
+};
+
+struct Verification {
+  std::vector<sim::Metrics> rows;  // scenario x controller x plant
+  int diverged_runs = 0;
+  std::vector<FaultEstimationRow> faults;  // the take-off scenarios with both laws
+  bool certificate_checked = false, certificate_passed = false;
+  std::string certificate_reason;
+  std::vector<std::string> plots;  // PNG file names written into the plot folder
+};
+
+// plot_dir: where traces for the plots and the PNGs go (the staging folder); the traces used
+// for plotting are written as <scenario>_<controller>.csv next to them.
+Verification verify_design(const spec::Spec& final_spec, const std::string& design_json,
+                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir);
+
+}  // namespace rotorforge::cli

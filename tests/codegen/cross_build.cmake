@@ -1,0 +1,105 @@
+# cmake -DCXX=arm-none-eabi-g++ -DSIZE=arm-none-eabi-size -DSOURCE=arm_update.cpp
+#       -DINCLUDE=<folder of paper_float.hpp> -DWORK=<folder> -P cross_build.cmake
+# Cross-compiles the generated float header for a Cortex-M4F with hardware single precision
+# and reports: the code size of the object (arm-none-eabi-size), the size of a linked image
+# (newlib-nano, unused sections dropped), and the stack use of the control and observer
+# steps: each function's frame from GCC's -fstack-usage report, and the deepest call chain
+# below each step from -fcallgraph-info=su (newlib's own functions, e.g. atan2f, are not
+# compiled here and count as 0). Fails when any step fails.
+set(flags -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16 -Os -std=c++14
+          -fno-exceptions -fno-rtti -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su
+          -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+function(run)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed: ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CXX} ${flags} -I${INCLUDE} -c ${SOURCE} -o arm_update.o)
+run(${SIZE} arm_update.o)
+message("Cortex-M4F object (text = code + read-only constants, data, bss):\n${run_output}")
+run(${CXX} ${flags} -Wl,--gc-sections --specs=nano.specs --specs=nosys.specs arm_update.o -o arm_update.elf -lm)
+run(${SIZE} arm_update.elf)
+message("Cortex-M4F linked image with newlib-nano and libm:\n${run_output}")
+
+file(STRINGS "${WORK}/arm_update.su" stack_lines)
+foreach(line IN LISTS stack_lines)
+  if(line MATCHES "control_step|observer_step|::update\\(")
+    string(REGEX REPLACE "^.*:[0-9]+:[0-9]+:" "" line "${line}")
+    message("frame: ${line}")
+  endif()
+endforeach()
+
+# The call graph: node titles with their frame sizes, and the edges between them.
+file(STRINGS "${WORK}/arm_update.ci" graph)
+set(titles)
+set(frames)
+set(edges)
+foreach(line IN LISTS graph)
+  if(line MATCHES "^node: { title: \"([^\"]+)\" label: \"(.*)\" }")
+    set(title "${CMAKE_MATCH_1}")
+    set(bytes 0)
+    if(CMAKE_MATCH_2 MATCHES "\\\\n([0-9]+) bytes")
+      set(bytes ${CMAKE_MATCH_1})
+    endif()
+    list(APPEND titles "${title}")
+    list(APPEND frames ${bytes})
+  elseif(line MATCHES "^edge: { sourcename: \"([^\"]+)\" targetname: \"([^\"]+)\"")
+    list(APPEND edges "${CMAKE_MATCH_1}>${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+
+# Deepest stack below a node: its frame plus the deepest of its callees.
+function(deepest title out)
+  get_property(known GLOBAL PROPERTY "depth:${title}" SET)
+  if(known)
+    get_property(d GLOBAL PROPERTY "depth:${title}")
+    set(${out} ${d} PARENT_SCOPE)
+    return()
+  endif()
+  list(FIND titles "${title}" i)
+  set(own 0)
+  if(i GREATER -1)
+    list(GET frames ${i} own)
+  endif()
+  set(below 0)
+  foreach(e IN LISTS edges)
+    string(FIND "${e}" ">" cut)
+    string(SUBSTRING "${e}" 0 ${cut} source)
+    if(source STREQUAL title)
+      math(EXPR start "${cut} + 1")
+      string(SUBSTRING "${e}" ${start} -1 target)
+      deepest("${target}" d)
+      if(d GREATER below)
+        set(below ${d})
+      endif()
+    endif()
+  endforeach()
+  math(EXPR total "${own} + ${below}")
+  set_property(GLOBAL PROPERTY "depth:${title}" ${total})
+  set(${out} ${total} PARENT_SCOPE)
+endfunction()
+
+foreach(step control_step observer_step)
+  set(found "")
+  foreach(t IN LISTS titles)
+    if(t MATCHES "^_Z[0-9]+${step}")
+      set(found "${t}")
+    endif()
+  endforeach()
+  if(NOT found)
+    message(FATAL_ERROR "no call-graph node for ${step} in arm_update.ci")
+  endif()
+  deepest("${found}" depth)
+  message("${step}: deepest stack ${depth} bytes (without newlib's own frames)")
+  # A bound with room to spare (measured: 264 and 40 bytes), so that a change that puts
+  # large arrays on the stack of update() is noticed.
+  if(depth GREATER 1024)
+    message(FATAL_ERROR "${step} needs ${depth} bytes of stack, more than the 1024 allowed")
+  endif()
+endforeach()

@@ -1,0 +1,19 @@
+# The examples as a user builds them: rotorforge is installed into a prefix under the build
+# tree, then each example is configured as a separate project against that prefix
+# (find_package(rotorforge)), built (generating its header at build time) and run; its exit
+# code is the test's verdict.
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+add_test(NAME examples.install
+         COMMAND ${CMAKE_COMMAND} -DSTEP=install -DPROJECT_BUILD=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
+set_tests_properties(examples.install PROPERTIES FIXTURES_SETUP rotorforge_installed TIMEOUT 120)
+
+foreach(example sil_flight takeoff_fault)
+  add_test(NAME examples.${example}
+           COMMAND ${CMAKE_COMMAND} -DSTEP=run -DPREFIX=${prefix}
+                   -DSOURCE=${PROJECT_SOURCE_DIR}/examples/${example}
+                   -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/${example} -DEXECUTABLE=${example}
+                   -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
+  set_tests_properties(examples.${example} PROPERTIES FIXTURES_REQUIRED rotorforge_installed TIMEOUT 300)
+endforeach()

@@ -1,0 +1,2 @@
+observer:
+  model: takeoff

@@ -1,0 +1,44 @@
+# Reliability: bad input through the CLI (docs/bad-input.md, one test per row), commands that
+# are never non-finite, parser regressions from fuzzing, determinism, numerical health.
+
+# Property test of the runtime's output guards: millions of hostile samples in total.
+# Sanitized builds run fewer (each update is far slower there); the properties are the same.
+if(ROTORFORGE_SANITIZE)
+  set(ROTORFORGE_PROPERTY_SAMPLES 200000)
+else()
+  set(ROTORFORGE_PROPERTY_SAMPLES 1200000)
+endif()
+add_executable(reliability_property_tests command_finiteness_test.cpp)
+target_link_libraries(reliability_property_tests PRIVATE rotorforge_runtime GTest::gtest_main)
+target_include_directories(reliability_property_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(reliability_property_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(reliability_property_tests PRIVATE ROTORFORGE_PROPERTY_SAMPLES=${ROTORFORGE_PROPERTY_SAMPLES})
+gtest_discover_tests(reliability_property_tests PROPERTIES TIMEOUT 120)
+
+# The rotorforge executable as a user runs it: bad input (docs/bad-input.md), determinism,
+# divergence reporting.
+add_executable(reliability_cli_tests bad_input_cases.cpp bad_input_test.cpp determinism_test.cpp
+                                     divergence_report_test.cpp)
+target_link_libraries(reliability_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(reliability_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(reliability_cli_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(reliability_cli_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>"
+                                                         ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(reliability_cli_tests rotorforge)
+gtest_discover_tests(reliability_cli_tests PROPERTIES TIMEOUT 300)
+
+# The parsers on the fuzz corpora, the fuzzers' findings (regressions/) and hostile inputs.
+add_executable(reliability_parser_tests parser_contract_test.cpp)
+target_link_libraries(reliability_parser_tests PRIVATE rotorforge_spec rotorforge_sim GTest::gtest_main)
+target_include_directories(reliability_parser_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(reliability_parser_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(reliability_parser_tests PRIVATE ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET rotorforge_lmi)
+  target_link_libraries(reliability_parser_tests PRIVATE rotorforge_lmi)
+  target_compile_definitions(reliability_parser_tests PRIVATE ROTORFORGE_HAVE_LMI)
+endif()
+if(TARGET rotorforge_codegen)
+  target_link_libraries(reliability_parser_tests PRIVATE rotorforge_codegen)
+  target_compile_definitions(reliability_parser_tests PRIVATE ROTORFORGE_HAVE_CODEGEN)
+endif()
+gtest_discover_tests(reliability_parser_tests PROPERTIES TIMEOUT 120)

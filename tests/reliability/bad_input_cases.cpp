@@ -1,0 +1,249 @@
+#include "tests/reliability/bad_input_cases.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/cli_runner.hpp"
+
+namespace rotorforge::testing {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A valid design.json, generated from a spec without an observer block by the tool itself.
+std::string generated_design_json() {
+  TempDir tmp;
+  tmp.write("plain.yaml", "codegen:\n  namespace: bad_input_check\n");
+  const CliResult r = run_cli("-q generate " + tmp.str() + "/plain.yaml -o " + tmp.str() + "/gen");
+  if (r.code != 0) throw std::runtime_error("rotorforge generate failed: " + r.err);
+  return read_file(tmp.path() / "gen/design.json");
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+void truncated_design(const fs::path& dir) {
+  const std::string full = generated_design_json();
+  write(dir / "design.json", full.substr(0, full.size() / 2));
+}
+
+void edited_design_mass(const fs::path& dir) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(generated_design_json());
+  j["vehicle"]["mass"] = -2.0;
+  write(dir / "design.json", j.dump(2));
+}
+
+void edited_design_unknown_field(const fs::path& dir) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(generated_design_json());
+  j["controller"]["gains"]["c"]["valeu"] = 1.0;
+  write(dir / "design.json", j.dump(2));
+}
+
+void edited_design_gain_size(const fs::path& dir) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(generated_design_json());
+  j["controller"]["gains"]["rho"]["value"] = {1.0, 2.0};
+  write(dir / "design.json", j.dump(2));
+}
+
+void spec_folder(const fs::path& dir) { fs::create_directories(dir / "specdir"); }
+
+// A spec whose only tuning scenario diverges for every gain in the bounds, quickly.
+const char* kUnstableTuning = R"(simulation:
+  duration: 2.0
+  window: [0.5, 2.0]
+scenarios:
+  - name: short-I
+    base: paper-I
+    duration: 2.0
+tuning:
+  scenarios: [short-I]
+  monte_carlo: 0
+  budget: 4
+  threads: 1
+  ipopt: false
+  bounds:
+    c: [3000, 5000]
+    k: [500, 1000]
+    rho: [2000, 3000]
+    boundary_layer: [0.002, 0.003]
+)";
+
+// A tuning block cheap enough that a case which wrongly starts tuning ends quickly.
+const char* kCheapTuning = R"(scenarios:
+  - name: short-I
+    base: paper-I
+    duration: 1.0
+simulation:
+  window: [0.2, 1.0]
+tuning:
+  scenarios: [short-I]
+  monte_carlo: 0
+  budget: 2
+  threads: 1
+  ipopt: false
+)";
+
+std::vector<BadInputCase> make_cases() {
+  const std::string sim = "simulate {dir}/bad.yaml -o {out}";
+  const std::string tune = "-q tune {dir}/bad.yaml -o {out}";
+  const std::string openloop = "simulate --controller openloop --inputs {dir}/U.csv -o {out}";
+  auto spec = [](const std::string& text) { return std::vector<std::pair<std::string, std::string>>{{"bad.yaml", text}}; };
+  auto csv = [](const std::string& text) { return std::vector<std::pair<std::string, std::string>>{{"U.csv", text}}; };
+  auto gains = [](const std::string& text) {
+    return std::vector<std::pair<std::string, std::string>>{{"gains.json", text}};
+  };
+  std::vector<BadInputCase> c = {
+      // --- the spec: syntax, types, keys ----------------------------------------------------
+      {"MalformedYamlFlow", sim, spec("vehicle:\n  mass: [1\n"), 2, {"bad.yaml:3: (syntax)", "malformed YAML"}},
+      {"MalformedYamlIndentation", sim, spec("vehicle:\n  mass: 2\n mass: 3\n"), 2, {"bad.yaml:3: (syntax)"}},
+      {"WrongTypeNumber", sim, spec("vehicle:\n  mass: heavy\n"), 2, {"bad.yaml:2: vehicle.mass", "expected a number"}},
+      {"WrongTypeBlock", sim, spec("vehicle: 3\n"), 2, {"bad.yaml:1: vehicle", "expected a block of keys"}},
+      {"WrongTypeList", sim, spec("vehicle:\n  inertia: 1.25\n"), 2, {"bad.yaml:2: vehicle.inertia", "expected a list"}},
+      {"WrongTypeBool", sim, spec("controller:\n  control_filter:\n    enabled: maybe\n"), 2,
+       {"bad.yaml:3: controller.control_filter.enabled", "expected true or false"}},
+      {"UnknownKeyTypo", sim, spec("vehicle:\n  inertia: [1, 1, 1]\n  mas: 2\n"), 2,
+       {"bad.yaml:3: vehicle.mas", "unknown key", "did you mean `mass`"}},
+      {"UnknownTopLevelKey", sim, spec("colour: red\n"), 2, {"bad.yaml:1: colour", "unknown key"}},
+      {"DottedKeyAtTopLevel", sim, spec("vehicle.mass: 3\n"), 2, {"bad.yaml:1: vehicle.mass", "unknown key"}},
+      {"DottedKeyInScenario", sim, spec("scenarios:\n  - name: s\n    noise.power: 7\n"), 2,
+       {"bad.yaml:3: scenarios[].noise.power", "unknown key"}},
+      // --- non-finite, negative, zero physical values ------------------------------------------
+      {"NaNMass", sim, spec("vehicle:\n  mass: .nan\n"), 2, {"bad.yaml:2: vehicle.mass", "finite"}},
+      {"InfiniteInertia", sim, spec("vehicle:\n  inertia: [1.25, .inf, 2.5]\n"), 2,
+       {"bad.yaml:2: vehicle.inertia", "finite"}},
+      {"NegativeMass", sim, spec("vehicle:\n  mass: -2\n"), 2, {"bad.yaml:2: vehicle.mass", "must be positive"}},
+      {"ZeroMass", sim, spec("vehicle:\n  mass: 0\n"), 2, {"bad.yaml:2: vehicle.mass", "must be positive"}},
+      {"ZeroInertia", sim, spec("vehicle:\n  inertia: [1.25, 0, 2.5]\n"), 2,
+       {"bad.yaml:2: vehicle.inertia", "must be positive"}},
+      {"NegativeInertia", sim, spec("vehicle:\n  inertia: [1.25, 1.25, -2.5]\n"), 2,
+       {"bad.yaml:2: vehicle.inertia", "must be positive"}},
+      {"ZeroStep", sim, spec("simulation:\n  step: 0\n"), 2, {"bad.yaml:2: simulation.step", "must be positive"}},
+      {"NaNStep", sim, spec("simulation:\n  step: .nan\n"), 2, {"bad.yaml:2: simulation.step", "finite"}},
+      {"NegativeDuration", sim, spec("simulation:\n  duration: -1\n"), 2,
+       {"bad.yaml:2: simulation.duration", "must be positive"}},
+      {"ZeroScenarioDuration", sim, spec("scenarios:\n  - name: s\n    duration: 0\n"), 2,
+       {"bad.yaml:3: scenarios[].duration", "must be positive"}},
+      {"ZeroSamplePeriod", sim, spec("controller:\n  sample_period: 0\n"), 2,
+       {"bad.yaml:2: controller.sample_period", "must be positive"}},
+      // --- sizes and consistency ---------------------------------------------------------------
+      {"InertiaWrongSize", sim, spec("vehicle:\n  inertia: [1.25, 1.25]\n"), 2,
+       {"bad.yaml:2: vehicle.inertia", "expected 3 numbers, got 2"}},
+      {"InitialStateWrongSize", sim, spec("simulation:\n  initial_state: [0, 0, 0]\n"), 2,
+       {"bad.yaml:2: simulation.initial_state", "expected 12 numbers, got 3"}},
+      {"FaultTimesLevelsMismatch", sim,
+       spec("scenarios:\n  - name: f\n    fault:\n      type: steps\n      times: [0, 1]\n      levels: [1]\n"), 2,
+       {"bad.yaml:4: scenarios[].fault.levels", "same, non-zero length"}},
+      {"SamplePeriodNotAMultiple", sim, spec("controller:\n  sample_period: 0.0015\n"), 2,
+       {"bad.yaml:2: controller.sample_period", "whole multiple of simulation.step"}},
+      {"InvertedWindow", sim, spec("simulation:\n  window: [20, 5]\n"), 2,
+       {"bad.yaml:2: simulation.window", "end must be after its start"}},
+      {"ScenarioWithoutName", sim, spec("scenarios:\n  - description: nameless\n"), 2,
+       {"bad.yaml:2: scenarios[].name", "needs a `name`"}},
+      // --- unknown names -----------------------------------------------------------------------
+      {"UnknownScenario", "simulate {dir}/bad.yaml --scenario paper-IV -o {out}", spec("{}\n"), 2,
+       {"bad.yaml: --scenario", "unknown scenario `paper-IV`"}},
+      {"UnknownBaseScenario", sim, spec("scenarios:\n  - name: x\n    base: paper-IX\n"), 2,
+       {"bad.yaml:3: scenarios[].base", "paper-IX"}},
+      {"UnknownTuningScenario", tune, spec("tuning:\n  scenarios: [paper-IV]\n"), 2,
+       {"bad.yaml:2: tuning.scenarios", "paper-IV"}},
+      {"UnknownController", "simulate --controller pid -o {out}", {}, 2, {"--controller", "unknown controller `pid`"}},
+      {"UnknownSwitching", sim, spec("controller:\n  switching: signum\n"), 2,
+       {"bad.yaml:2: controller.switching", "did you mean `sign`"}},
+      {"UnknownPlant", "simulate --plant flat -o {out}", {}, 2, {"--plant", "unknown plant `flat`"}},
+      {"CompareUnknownScenario", "compare {dir}/bad.yaml --scenario paper-IV -o {out}", spec("{}\n"), 2,
+       {"bad.yaml: --scenario", "paper-IV"}},
+      // --- tuning settings ---------------------------------------------------------------------
+      {"InvertedTuningBounds", tune, spec("tuning:\n  bounds:\n    c: [5, 1]\n"), 2,
+       {"bad.yaml:3: tuning.bounds.c", "inverted bounds"}},
+      {"InvertedFilterFrequencyBounds", tune,
+       spec(std::string(kCheapTuning) + "  bounds:\n    command_filter.frequency: [200, 5]\n"), 2,
+       {"bad.yaml:14: tuning.bounds.command_filter.frequency", "inverted bounds"}},
+      {"ZeroBudgetInSpec", tune, spec("tuning:\n  budget: 0\n"), 2, {"bad.yaml:2: tuning.budget"}},
+      {"ZeroBudgetOption", "-q tune --budget 0 -o {out}", {}, 2, {"--budget"}},
+      {"TooManyThreads", "-q tune --threads 5000 -o {out}", {}, 2, {"--threads"}},
+      {"TuneDivergesForEveryGain", tune, spec(kUnstableTuning), 1, {"tuning", "diverge"}},
+      // --- files and folders -------------------------------------------------------------------
+      {"MissingSpecFile", "simulate {dir}/missing.yaml -o {out}", {}, 2, {"missing.yaml: SPEC", "cannot open"}},
+      {"SpecIsAFolder", "simulate {dir}/specdir -o {out}", {}, 2, {"specdir: SPEC"}, "", spec_folder},
+      {"OutputUnderARegularFile", "simulate -o {dir}/keep.txt/out", {}, 2,
+       {"keep.txt/out: -o", "cannot create the output folder"}},
+      {"OutputInProc", "simulate -o /proc/rotorforge-out", {}, 2, {"/proc/rotorforge-out: -o"}},
+      {"OutputIsAFile", "simulate -o {dir}/keep.txt", {}, 2, {"keep.txt: -o", "not a folder"}},
+      {"CompareOutputUnderARegularFile", "compare --scenario paper-I -o {dir}/keep.txt/out", {}, 2,
+       {"keep.txt/out: -o"}},
+      {"TuneOutputUnderARegularFile", "-q tune {dir}/bad.yaml -o {dir}/keep.txt/out", spec(kCheapTuning), 2,
+       {"keep.txt/out: -o"}},
+      // --- the --inputs CSV --------------------------------------------------------------------
+      {"InputsCsvBadNumber", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,9.81\n1,0,x,0,1\n"), 2,
+       {"U.csv:3: U2", "expected a number"}},
+      {"InputsCsvShortRow", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0\n"), 2, {"U.csv:2: row", "expected 5 values"}},
+      {"InputsCsvBadHeader", openloop, csv("time,U1,U2,U3,U4\n0,0,0,0,9.81\n"), 2, {"U.csv:1: header", "`t`"}},
+      {"InputsCsvTimeNotIncreasing", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,9.81\n0,0,0,0,9.81\n"), 2,
+       {"U.csv:3: t", "increase strictly"}},
+      {"InputsCsvNaN", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,nan\n"), 2, {"U.csv:2: U4", "finite"}},
+      {"InputsCsvOverflow", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,1e999\n"), 2, {"U.csv:2: U4", "finite"}},
+      {"InputsCsvNegativeStart", openloop, csv("t,U1,U2,U3,U4\n-1,0,0,0,9.81\n"), 2, {"U.csv:2: t", ">= 0"}},
+      {"InputsCsvEmpty", openloop, csv(""), 2, {"U.csv: header", "empty"}},
+      {"InputsCsvHeaderOnly", openloop, csv("t,U1,U2,U3,U4\n"), 2, {"U.csv: rows", "no input rows"}},
+      {"OpenLoopWithoutInputs", "simulate --controller openloop -o {out}", {}, 2, {"--inputs"}},
+      {"InputsWithClosedLoop", "simulate --inputs {dir}/U.csv -o {out}", csv("t,U1,U2,U3,U4\n0,0,0,0,9.81\n"), 2,
+       {"--inputs", "only used with --controller openloop"}},
+      // --- gains.json (--gains) ----------------------------------------------------------------
+      {"GainsJsonTruncated", "simulate --gains {dir}/gains.json -o {out}", gains("{\"controller\": {\"c\": [1, 2"), 2,
+       {"gains.json: (syntax)", "malformed JSON"}},
+      {"GainsJsonOutOfBounds", "simulate --gains {dir}/gains.json -o {out}",
+       gains("{\"controller\": {\"c\": [1, 2, -3]}}"), 2, {"gains.json: controller.c", "bounds"}},
+      {"GainsJsonWrongSize", "simulate --gains {dir}/gains.json -o {out}", gains("{\"controller\": {\"rho\": [1, 2]}}"),
+       2, {"gains.json: controller.rho", "6 numbers"}},
+      // --- the observer block and the LMI (pending lmi) ----------------------------------------
+      {"ObserverCustomWithoutMatrices", "lmi {dir}/bad.yaml -o {out}", spec("observer:\n  model: custom\n"), 2,
+       {"bad.yaml:2: observer.A", "required"}, "lmi"},
+      {"ObserverMatrixSizesInconsistent", "lmi {dir}/bad.yaml -o {out}",
+       spec("observer:\n  model: custom\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1], [0]]\n  C: [[1, 0]]\n"
+            "  E: [[0], [1]]\n"),
+       2, {"bad.yaml:4: observer.B", "rows"}, "lmi"},
+      {"ObserverUnknownKey", "lmi {dir}/bad.yaml -o {out}", spec("observer:\n  model: takeoff\n  gama: 3\n"), 2,
+       {"bad.yaml:3: observer.gama", "did you mean"}, "lmi"},
+      {"ObserverNonScalarKey", "lmi {dir}/bad.yaml -o {out}", spec("observer:\n  ? [A]\n  : 1\n"), 2,
+       {"bad.yaml:2: observer"}, "lmi"},
+      {"LmiInfeasible", "lmi {dir}/bad.yaml -o {out}",
+       spec("observer:\n  model: takeoff\n  objective: decay_rate\n  decay_rate: 1000\n"), 1,
+       {"lmi", "has no solution", "dual infeasible"}, "lmi"},
+      {"LmiUndetectable", "lmi {dir}/bad.yaml -o {out}",
+       spec("observer:\n  model: custom\n  A: [[1, 0], [0, 1]]\n  B: [[0], [1]]\n  C: [[1, 1]]\n  E: [[0], [1]]\n"), 1,
+       {"lmi", "detectable"}, "lmi"},
+      {"DesignOutputUnderARegularFile", "-q design {dir}/bad.yaml -o {dir}/keep.txt/out", spec(kCheapTuning), 2,
+       {"keep.txt/out: -o"}, "design"},
+      {"DesignInfeasibleObserver", "-q design {dir}/bad.yaml -o {out}",
+       spec(std::string(kCheapTuning) + "observer:\n  model: takeoff\n  objective: decay_rate\n  decay_rate: 1000\n"),
+       1, {"lmi", "no solution"}, "design"},
+      // --- design.json and the generated header (generate) -------------------------------------
+      {"DesignJsonTruncated", "generate {dir}/design.json -o {out}", {}, 2, {"design.json:", "(syntax)"}, "generate",
+       truncated_design},
+      {"DesignJsonNegativeMass", "generate {dir}/design.json -o {out}", {}, 2, {"design.json: vehicle.mass"},
+       "generate", edited_design_mass},
+      {"DesignJsonUnknownField", "generate {dir}/design.json -o {out}", {}, 2,
+       {"design.json: controller.gains.c.valeu"}, "generate", edited_design_unknown_field},
+      {"DesignJsonGainWrongSize", "generate {dir}/design.json -o {out}", {}, 2,
+       {"design.json: controller.gains.rho.value"}, "generate", edited_design_gain_size},
+      {"NamespaceIsAKeyword", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  namespace: class\n"), 2,
+       {"bad.yaml", "codegen.namespace"}, "generate"},
+      {"HeaderNameWithPath", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  header: ../escape.hpp\n"), 2,
+       {"bad.yaml", "codegen.header"}, "generate"},
+      {"NamespaceOptionInvalid", "generate --namespace 9lives -o {out}", {}, 2, {"--namespace"}, "generate"},
+  };
+  return c;
+}
+
+}  // namespace
+
+const std::vector<BadInputCase>& bad_input_cases() {
+  static const std::vector<BadInputCase> cases = make_cases();
+  return cases;
+}
+
+}  // namespace rotorforge::testing
