@@ -11,7 +11,7 @@ cvxopt stops with "Rank([G; A]) < n"; the gain bound pins them. Each solve is fo
 rotorforge's certificate starts with (min eig P > 0, max eig of (51) < 0, ||E^T P - F C||,
 eig(A - L C) stable), timed with it: the C++ figure is design_observer with its certificate.
 
-Usage: cvxopt_lmi.py LMI_PROBLEMS.json OUT.json [--repeats N]
+Usage: cvxopt_lmi.py LMI_PROBLEMS.json OUT.json [--repeats N]  (problems over 1 s: once)
 Times are CPU time of this process (time.process_time), as Google Benchmark's figures are
 CPU time of the benchmark thread: on a shared machine wall time measures the neighbours."""
 
@@ -134,8 +134,9 @@ def main():
     margin, alpha = spec["strict_margin"], spec["decay_rate"]
     results = {}
     for prob in spec["problems"]:
+        # The large problems take seconds a solve: they are timed once.
         times, checks = [], None
-        for _ in range(args.repeats):
+        while len(times) < (args.repeats if not times or times[0] < 1.0 else 1):
             t0 = time.process_time()
             checks = solve_and_check(prob, margin, alpha)
             times.append(time.process_time() - t0)
@@ -143,7 +144,7 @@ def main():
         A, C, E = (np.array(prob[key], dtype=float) for key in ("A", "C", "E"))
         c, Gs, hs, Aeq, beq = build(A, C, E, margin, alpha)
         solve_times = []
-        for _ in range(args.repeats):
+        for _ in range(len(times)):
             t0 = time.process_time()
             solvers.sdp(c, Gs=Gs, hs=hs, A=Aeq, b=beq)
             solve_times.append(time.process_time() - t0)

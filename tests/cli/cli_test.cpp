@@ -103,3 +103,35 @@ TEST(Cli, FailedRunDoesNotCreateTheOutputFolder) {
 
 }  // namespace
 }  // namespace rotorforge::testing
+
+namespace rotorforge::testing {
+namespace {
+
+TEST(CliDesign, BuiltinSpecWritesEveryFileAndTheReportHoldsTheMetricsTable) {
+  TempDir d;
+  const CliResult r = run_cli("design -o " + d.str() + "/out --budget 4 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"design.json", "paper_bsmc.hpp", "report.md", "observer.json", "gains.json", "history.csv"})
+    EXPECT_TRUE(fs::exists(d.path() / "out" / f)) << f;
+  const std::string report = read_file(d.path() / "out/report.md");
+  EXPECT_NE(report.find("| scenario | controller | plant | RMS position error [m]"), std::string::npos);
+  EXPECT_NE(report.find("| paper-III | bsmc | rigid_body |"), std::string::npos);
+  EXPECT_NE(report.find("Certificate** (Eigen, independent of the solver): passed"), std::string::npos);
+  // Staging leftovers never remain.
+  for (const auto& e : fs::directory_iterator(d.path() / "out"))
+    EXPECT_NE(e.path().filename().string().rfind(".rotorforge-staging", 0), 0u) << e.path();
+}
+
+TEST(CliDesign, TypoInASpecKeyIsRejectedWithSuggestionAndLineAndNothingIsWritten) {
+  TempDir d;
+  const fs::path spec = d.write("typo.yaml", "vehicle:\n  mass: 2.0\ncontroller:\n  rho: [2, 2, 2, 2, 2, 2]\n  swiching: sign\n");
+  const std::string before = d.listing();
+  const CliResult r = run_cli("design " + spec.string() + " -o " + d.str() + " --no-tune");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("typo.yaml:5: controller.swiching"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean `switching`"), std::string::npos) << r.err;
+  EXPECT_EQ(d.listing(), before);
+}
+
+}  // namespace
+}  // namespace rotorforge::testing

@@ -1,0 +1,332 @@
+"""Writes bench/RESULTS.md from what bench/run.sh collected in OUT_DIR: the Google Benchmark
+JSON files (medians of the repetitions), the Python comparisons' JSON, the `rotorforge tune`
+wall times and the machine's load. Every target of the benchmark brief is marked met / not
+met with its measured figure; a figure that could not be measured says why instead.
+
+Usage: write_results.py OUT_DIR BUILD_DIR RESULTS.md"""
+
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+from datetime import datetime, timezone
+
+
+def load_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def medians(bench_json):
+    """run_name -> the median aggregate (cpu_time and real_time in ns, counters)."""
+    out = {}
+    if not bench_json:
+        return out
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+    for b in bench_json.get("benchmarks", []):
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        name = b["run_name"].removesuffix("/real_time")
+        k = scale[b["time_unit"]]
+        out[name] = dict(b, cpu_ns=b["cpu_time"] * k, real_ns=b["real_time"] * k)
+    return out
+
+
+def fmt_time(ns):
+    if ns is None:
+        return "-"
+    if ns < 1e3:
+        return f"{ns:.1f} ns"
+    if ns < 1e6:
+        return f"{ns / 1e3:.2f} us"
+    if ns < 1e9:
+        return f"{ns / 1e6:.2f} ms"
+    return f"{ns / 1e9:.2f} s"
+
+
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, shell=True, capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def cmake_cache(build_dir, key):
+    try:
+        with open(os.path.join(build_dir, "CMakeCache.txt")) as f:
+            for line in f:
+                m = re.match(rf"^{re.escape(key)}:[A-Z]+=(.*)$", line.strip())
+                if m:
+                    return m.group(1)
+    except OSError:
+        pass
+    return ""
+
+
+class Report:
+    def __init__(self):
+        self.lines = []
+        self.targets = []  # (target, measured, verdict)
+
+    def add(self, text=""):
+        self.lines.append(text)
+
+    def table(self, header, rows):
+        self.add("| " + " | ".join(header) + " |")
+        self.add("|" + "|".join(" --- " for _ in header) + "|")
+        for r in rows:
+            self.add("| " + " | ".join(str(c) for c in r) + " |")
+        self.add()
+
+    def target(self, name, measured, ok):
+        verdict = "not measured" if ok is None else ("**met**" if ok else "**not met**")
+        self.targets.append((name, measured, verdict))
+
+
+def main():
+    out_dir, build_dir, results_path = sys.argv[1:4]
+    g = lambda name: load_json(os.path.join(out_dir, name))
+    ctrl = medians(g("bench_controller.json"))
+    plant = medians(g("bench_plant.json"))
+    sim = medians(g("bench_simulation.json"))
+    tune = medians(g("bench_tuning.json"))
+    lmi = medians(g("bench_lmi.json"))
+    plain, numpy_b, cvx, case = g("plain_python.json"), g("numpy_batch.json"), g("cvxopt_lmi.json"), g("paper_case.json")
+    any_bench = next((j for j in (g("bench_controller.json"), g("bench_simulation.json")) if j), None)
+    reps = None
+    for m in (ctrl, plant, sim, lmi):
+        for v in m.values():
+            reps = v.get("repetitions", reps)
+
+    r = Report()
+    r.add("# rotorforge benchmark results")
+    r.add()
+    r.add(f"Written by `bench/run.sh` (bench/write_results.py) on "
+          f"{datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}; rerun it rather than edit this file.")
+    r.add()
+
+    # Machine.
+    cpu = sh("lscpu | sed -n 's/^Model name: *//p'") or platform.processor()
+    compiler = cmake_cache(build_dir, "CMAKE_CXX_COMPILER")
+    r.add("## Machine")
+    r.add()
+    r.add(f"- CPU: {cpu}, {os.cpu_count()} cores"
+          + (f", {any_bench['context']['mhz_per_cpu']} MHz" if any_bench else ""))
+    r.add(f"- Compiler: {sh(compiler + ' --version | head -1') if compiler else 'unknown'}; build type "
+          f"{cmake_cache(build_dir, 'CMAKE_BUILD_TYPE')} ({cmake_cache(build_dir, 'CMAKE_CXX_FLAGS_RELEASE')})")
+    r.add(f"- OS: {platform.platform()}; Python {platform.python_version()}")
+    for label, f in (("before", "load_before.txt"), ("after", "load_after.txt")):
+        try:
+            r.add(f"- Load {label} the run: `{open(os.path.join(out_dir, f)).read().strip()}`")
+        except OSError:
+            pass
+    r.add(f"- C++ figures are medians of {reps} repetitions (`--benchmark_repetitions`) of Google "
+          "Benchmark, CPU time of the benchmark thread; Python figures are medians of CPU time "
+          "(`time.process_time`). The machine is shared: wall time (also listed) is inflated by "
+          "the other processes by the load factor, CPU time much less so (caches and memory "
+          "bandwidth are still shared).")
+    if any_bench and any_bench["context"].get("library_build_type") == "debug":
+        r.add("- Debian's Google Benchmark library reports itself as a debug build; that affects "
+              "only the framework's loop bookkeeping, not the measured code (compiled as above).")
+    r.add()
+
+    # Derived figures.
+    gen_d = ctrl.get("controller_update/generated/double")
+    gen_f = ctrl.get("controller_update/generated/float")
+    run_d = ctrl.get("controller_update/runtime/double")
+    run_f = ctrl.get("controller_update/runtime/float")
+    cl = sim.get("closed_loop/paper-I")
+    cl_rate = cl.get("steps_per_second") if cl else None
+    cl_ns_step = 1e9 / cl_rate if cl_rate else None
+
+    # Targets.
+    if gen_d:
+        r.target("Controller::update, double, generated header <= 100 ns",
+                 f"{gen_d['cpu_ns']:.1f} ns (runtime: {run_d['cpu_ns']:.1f} ns)" if run_d else f"{gen_d['cpu_ns']:.1f} ns",
+                 gen_d["cpu_ns"] <= 100.0)
+    else:
+        r.target("Controller::update, double, generated header <= 100 ns",
+                 "not measured: the generated header was not built (codegen layer or rotorforge tool missing)"
+                 + (f"; runtime Controller<double>: {run_d['cpu_ns']:.1f} ns" if run_d else ""), None)
+    d_ref, f_ref = (gen_d, gen_f) if gen_d and gen_f else (run_d, run_f)
+    if d_ref and f_ref:
+        which = "generated" if gen_d and gen_f else "runtime"
+        r.target("float no slower than double on x86",
+                 f"{which}: float {f_ref['cpu_ns']:.1f} ns vs double {d_ref['cpu_ns']:.1f} ns",
+                 f_ref["cpu_ns"] <= d_ref["cpu_ns"] * 1.02)
+    if cl_rate:
+        r.target(">= 3 million controller+RK4 steps per second on one core",
+                 f"{cl_rate / 1e6:.2f} million/s ({cl_ns_step:.0f} ns per step)", cl_rate >= 3e6)
+    else:
+        r.target(">= 3 million controller+RK4 steps per second on one core", "not measured: bench_simulation missing", None)
+    if cl_rate and plain:
+        ratio = cl_rate / plain["steps_per_second"]
+        r.target(">= 40x the plain Python loop", f"{ratio:.1f}x ({cl_ns_step:.0f} ns vs "
+                 f"{plain['seconds_per_step'] * 1e9:.0f} ns per step)", ratio >= 40)
+    else:
+        r.target(">= 40x the plain Python loop", "not measured: the Python comparison did not run", None)
+    if cl_rate and numpy_b:
+        nps = numpy_b["seconds_per_vehicle_step"] * 1e9
+        r.target("faster per vehicle-step than the batched numpy loop",
+                 f"{cl_ns_step:.0f} ns vs {nps:.0f} ns per vehicle-step ({nps / cl_ns_step:.2f}x)", cl_ns_step < nps)
+    else:
+        r.target("faster per vehicle-step than the batched numpy loop", "not measured: the numpy comparison did not run", None)
+    for label, cname, pname in (("2-state take-off", "takeoff", "lmi51_min_gain/takeoff"),
+                                ("12-state hover", "hover12", "lmi51_min_gain/hover12")):
+        rf = lmi.get(pname)
+        cv = (cvx or {}).get(cname)
+        name = f"LMI with certificate >= 10x faster than cvxopt, {label}"
+        if rf and cv:
+            ratio = cv["seconds"] * 1e9 / rf["cpu_ns"]
+            r.target(name, f"{ratio:.1f}x ({fmt_time(rf['cpu_ns'])} vs {fmt_time(cv['seconds'] * 1e9)})", ratio >= 10)
+        else:
+            r.target(name, "not measured: " + ("bench_lmi did not run" if not rf else "cvxopt did not run"), None)
+    walls = {}
+    try:
+        for line in open(os.path.join(out_dir, "tune_wall.txt")):
+            t, s = line.split()
+            walls.setdefault(int(t), []).append(float(s))
+    except OSError:
+        pass
+    if 2 in walls:
+        w2 = statistics.median(walls[2])
+        r.target("default tuning of the built-in spec <= 60 s wall (2 threads, one per core)", f"{w2:.1f} s", w2 <= 60)
+    else:
+        r.target("default tuning of the built-in spec <= 60 s wall", "not measured: `rotorforge tune` was not run", None)
+    if 1 in walls and 2 in walls:
+        sp = statistics.median(walls[1]) / statistics.median(walls[2])
+        r.target(">= 1.7x faster on 2 threads than on 1",
+                 f"{sp:.2f}x ({statistics.median(walls[1]):.1f} s vs {statistics.median(walls[2]):.1f} s wall; "
+                 "a shared machine cannot give the second core wholly to the tuner)", sp >= 1.7)
+    else:
+        r.target(">= 1.7x faster on 2 threads than on 1", "not measured: `rotorforge tune` was not run", None)
+
+    r.add("## Targets")
+    r.add()
+    r.table(["target", "measured", "verdict"], r.targets)
+
+    # C++ medians.
+    r.add("## C++ benchmarks (medians)")
+    r.add()
+    rows = []
+    skip = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
+            "repetition_index", "threads", "aggregate_name", "aggregate_unit", "iterations", "real_time",
+            "cpu_time", "time_unit", "cpu_ns", "real_ns"}
+    for group in (ctrl, plant, sim, tune, lmi):
+        for name, b in group.items():
+            counters = ", ".join(
+                f"{k}={v:.4g}" for k, v in b.items() if k not in skip and isinstance(v, (int, float)))
+            rows.append([f"`{name}`", fmt_time(b["cpu_ns"]), fmt_time(b["real_ns"]), counters])
+    if rows:
+        r.table(["benchmark", "CPU time", "wall time", "counters"], rows)
+    else:
+        r.add("No C++ benchmark ran.")
+        r.add()
+    if not gen_d:
+        r.add("- `controller_update/generated/*`: not measured: the generated header was not built.")
+    if not tune:
+        r.add("- `tuning_evaluation`: not measured: the tuning layer was not built.")
+    if not lmi:
+        r.add("- `lmi51*`, `default/*`: not measured: the LMI layer was not built.")
+    r.add()
+
+    # Closed loop details.
+    r.add("## Closed-loop simulation")
+    r.add()
+    if sim:
+        rows = []
+        for d in (5, 10, 20, 40, 80):
+            b = sim.get(f"closed_loop_duration/{d}")
+            if b:
+                rows.append([f"{d} s", fmt_time(b["cpu_ns"]), f"{b['cpu_ns'] / (d * 1000):.0f} ns",
+                             f"{b['steps_per_second'] / 1e6:.2f} M/s", f"{b['allocations_per_run']:.0f}"])
+        r.add("Cost against duration (paper-I, no trace): the time per step should not depend on "
+              "the duration, and the allocations are the run's setup only.")
+        r.add()
+        r.table(["duration", "CPU time", "per step", "steps/s", "allocations per run"], rows)
+    if plain and case:
+        r.add(f"Faithfulness of the Python port (bench/compare/plain_python_sim.py): RMS position error on "
+              f"paper-I over {case['simulation']['window']} s: plain Python {plain['rms_position_error']:.9g} m, "
+              f"rotorforge {plain['rotorforge_rms_position_error']:.9g} m (relative difference "
+              f"{plain['relative_difference']:.2e}).")
+        if numpy_b and numpy_b.get("nominal_draw_vs_plain_python_max_abs_state_difference") is not None:
+            r.add(f"The numpy batch's nominal draw ends its {numpy_b['duration_s']:g} s run within "
+                  f"{numpy_b['nominal_draw_vs_plain_python_max_abs_state_difference']:.2e} of the plain loop's "
+                  f"state; {numpy_b['finite_draws']} of {numpy_b['batch']} draws stayed finite.")
+        r.add()
+        rows = [["rotorforge (C++, run_scenario)", f"{cl_ns_step:.0f} ns" if cl_ns_step else "-", "1"]]
+        rows.append(["plain Python loop", f"{plain['seconds_per_step'] * 1e9:.0f} ns",
+                     f"{plain['seconds_per_step'] * 1e9 / cl_ns_step:.1f}" if cl_ns_step else "-"])
+        if numpy_b:
+            nps = numpy_b["seconds_per_vehicle_step"] * 1e9
+            rows.append([f"numpy, batch of {numpy_b['batch']} draws (per vehicle-step)", f"{nps:.0f} ns",
+                         f"{nps / cl_ns_step:.2f}" if cl_ns_step else "-"])
+        r.table(["implementation", "CPU time per controller+RK4 step", "x rotorforge"], rows)
+        r.add(f"The plain loop is timed on {plain['timing_duration_s']:g} s runs (its 20 s run is the "
+              f"faithfulness check); the numpy batch on {numpy_b['duration_s'] if numpy_b else '-'} s runs.")
+        r.add()
+
+    # LMI.
+    r.add("## Observer LMI (51) with certificate")
+    r.add()
+    if lmi:
+        r.add("rotorforge: `observer::design_observer` (structural checks, CSDP, Eigen certificate). "
+              "cvxopt: the same SDP built from the same matrices (bench/compare/cvxopt_lmi.py), timed "
+              "with building its matrices and the same checks; 'solve alone' is `solvers.sdp` only. "
+              "Both pose (51) with the least decay rate 1/s and the min_gain objective: feasibility "
+              "alone leaves directions of Y free, which cvxopt rejects (`Rank([G; A]) < n`).")
+        r.add()
+        rows = []
+        names = [("takeoff", "lmi51_min_gain/takeoff"), ("hover12", "lmi51_min_gain/hover12")]
+        names += [(f"random/{n}", f"lmi51_min_gain/random/{n}") for n in (2, 4, 8, 12, 16, 24)]
+        for cname, pname in names:
+            rf = lmi.get(pname)
+            cv = (cvx or {}).get(cname)
+            if not rf:
+                continue
+            rows.append([cname, int(rf.get("states", 0)), fmt_time(rf["cpu_ns"]),
+                         "yes" if rf.get("certified") == 1 else "no",
+                         fmt_time(cv["seconds"] * 1e9) if cv else "not measured",
+                         fmt_time(cv["solve_only_seconds"] * 1e9) if cv else "-",
+                         ("yes" if cv["passed"] else f"no ({cv['status']})") if cv else "-",
+                         f"{cv['seconds'] * 1e9 / rf['cpu_ns']:.1f}x" if cv else "-"])
+        r.table(["problem", "n", "rotorforge", "certified", "cvxopt", "cvxopt solve alone", "cvxopt checks pass",
+                 "cvxopt / rotorforge"], rows)
+        rows = []
+        for name in ("lmi51/takeoff", "lmi51/hover12", "default/takeoff", "default/hover12"):
+            b = lmi.get(name)
+            if b:
+                rows.append([f"`{name}`", fmt_time(b["cpu_ns"]), int(b.get("solver_calls", 0)),
+                             "yes" if b.get("certified") == 1 else "no"])
+        r.add("rotorforge alone: (51) as a feasibility problem, and the built-in default objective "
+              "(decay-rate bisection inside the disk and sector pole region).")
+        r.add()
+        r.table(["benchmark", "CPU time", "solver calls", "certified"], rows)
+
+    # Tuning.
+    r.add("## Tuning")
+    r.add()
+    t1, t2 = tune.get("tuning_evaluation/threads/1"), tune.get("tuning_evaluation/threads/2")
+    if t1:
+        r.add(f"One tuning evaluation (the built-in spec's {int(t1.get('scenarios', 0))} scenarios of 20 s, "
+              f"`tuning::Evaluator`): {fmt_time(t1['cpu_ns'])} CPU, {fmt_time(t1['real_ns'])} wall on 1 thread"
+              + (f"; {fmt_time(t2['real_ns'])} wall on 2 threads" if t2 else "") + ".")
+    else:
+        r.add("One tuning evaluation: not measured: the tuning layer was not built.")
+    for t in sorted(walls):
+        r.add(f"- `rotorforge tune --threads {t}` (built-in spec): "
+              + ", ".join(f"{s:.1f} s" for s in walls[t]) + " wall")
+    r.add()
+
+    with open(results_path, "w") as f:
+        f.write("\n".join(r.lines).rstrip() + "\n")
+
+
+if __name__ == "__main__":
+    main()
