@@ -40,11 +40,12 @@ controller:                           # Section III; starting gains for the tune
 tuning:
   global_algorithm: crs2
   local_algorithm: bobyqa
-  budget: 240
+  budget: 1200                        # cost evaluations (about a minute on 2 cores)
   seed: 1
   scenarios: [paper-I, paper-II, paper-III]
   monte_carlo: 2
   aggregate: mean
+  parameters: [c, k, rho, command_filter.frequency]   # boundary_layer has no effect with sign switching
 
 observer:                             # Section IV, take-off fault estimation
   model: takeoff                      # (58)-(60) with ERRATA item 12; takeoff-printed for (59) as printed

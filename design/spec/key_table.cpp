@@ -106,7 +106,7 @@ std::vector<KeyInfo> make_table() {
   t.push_back(gain(list("controller.k", yaml_list(g0.k, 3), 3, 0, 1e4, false, "rad/s^2",
                         "k1..k3, switching gains of (14), (17), (43)"), 0.01, 20));
   t.push_back(gain(list("controller.rho", yaml_list(g0.rho, 6), 6, 0, 1e4, true, "1/s",
-                        "rho1..rho6, backstepping gains of the position loop (20)-(40)"), 0.2, 30));
+                        "rho1..rho6, backstepping gains of the position loop (20)-(40)"), 0.1, 60));
   t.push_back(gain(list("controller.k_bs", yaml_list(g0.k_bs, 3), 3, 0, 1e4, true, "1/s",
                         "Attitude gains of the standard backstepping controller (no switching term)"), 0.5, 40));
   t.push_back(str("controller.switching", "saturation", "sign|saturation|tanh",
@@ -163,7 +163,7 @@ std::vector<KeyInfo> make_table() {
   t.push_back(block("tuning", "Gain auto-tuning by simulated tracking cost"));
   t.push_back(str("tuning.global_algorithm", "crs2", "crs2|isres|mlsl|direct|none", "NLopt global stage"));
   t.push_back(str("tuning.local_algorithm", "bobyqa", "bobyqa|sbplx|none", "NLopt local polish"));
-  t.push_back(integer("tuning.budget", "240", 1, 1e7, "Evaluations of the cost (each simulates every scenario)"));
+  t.push_back(integer("tuning.budget", "1200", 1, 1e7, "Evaluations of the cost (each simulates every scenario)"));
   t.push_back(num("tuning.global_fraction", "0.6", 0, 1, false, "", "Share of the budget given to the global stage"));
   t.push_back(integer("tuning.seed", "1", 0, 4294967295.0, "Seed of the global stage and of the Monte Carlo draws"));
   t.push_back(integer("tuning.threads", "0", 0, 1024, "Threads (0: one per core)"));

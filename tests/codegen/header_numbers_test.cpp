@@ -2,24 +2,19 @@
 // (double header) or to the float nearest to it (float header).
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <regex>
-#include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_runner.hpp"
 
 #include "codegen/design_file.hpp"
 
 namespace rotorforge::codegen {
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+std::string read(const std::string& path) { return testing::read_file(path); }
 
 // The design's numbers by the name the header assigns them to (`c.<name> = <literal>;`),
 // written out here independently of the generator's own tables.

@@ -1,10 +1,10 @@
 // The generated header's text: deterministic bytes, the banner, self-containedness, and
 // loud failures from the real renderer.
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "tests/cli/cli_runner.hpp"
 
 #include "codegen/amalgamate.hpp"
 #include "codegen/design_file.hpp"
@@ -19,12 +19,7 @@
 namespace rotorforge::codegen {
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+std::string read(const std::string& path) { return testing::read_file(path); }
 
 // The design the build generated paper_double.hpp from (examples/paper.yaml with the
 // overrides of tests/codegen/CMakeLists.txt).

@@ -10,15 +10,6 @@ namespace rotorforge {
 namespace testing {
 namespace {
 
-template <class Ctrl, class Ref>
-std::array<double, 4> first_command() {
-  Ctrl ctrl;
-  Ref r{};
-  r.position[0] = 1.0;
-  const auto c = ctrl.update(kTestState, r);
-  return {c.u[0], c.u[1], c.u[2], c.u[3]};
-}
-
 TEST(TwoNamespaces, EachControllerKeepsItsOwnDesign) {
   // GIVEN both headers in this translation unit and each alone in another one
   const FirstCommand paper = paper_first_command(), alt = alt_first_command();
@@ -36,6 +27,7 @@ TEST(TwoNamespaces, BakedConstantsAreDefinedOncePerProgram) {
   // variables; the header defines its constants as static members of a class template).
   EXPECT_EQ(&paper_double::Controller::kSamplePeriod, paper_first_command().sample_period_address);
   EXPECT_EQ(&alt_ctrl::Controller::kSamplePeriod, alt_first_command().sample_period_address);
+  EXPECT_NE(paper_first_command().sample_period_address, alt_first_command().sample_period_address);
 }
 
 }  // namespace
