@@ -7,9 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/cli/cli_runner.hpp"
-
 #include "codegen/design_file.hpp"
+#include "tests/cli/cli_runner.hpp"
 
 namespace rotorforge::codegen {
 namespace {

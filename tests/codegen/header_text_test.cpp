@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/cli/cli_runner.hpp"
-
 #include "codegen/amalgamate.hpp"
 #include "codegen/design_file.hpp"
 #include "codegen/embedded_files.hpp"
@@ -15,6 +13,7 @@
 #include "codegen/strict_template.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/version.hpp"
+#include "tests/cli/cli_runner.hpp"
 
 namespace rotorforge::codegen {
 namespace {

@@ -8,12 +8,17 @@ add_test(NAME examples.install
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
 set_tests_properties(examples.install PROPERTIES FIXTURES_SETUP rotorforge_installed TIMEOUT 120)
 
+# A sanitizer build's libraries need the sanitizer runtime in the examples too.
+set(example_flags "")
+if(ROTORFORGE_SANITIZE)
+  set(example_flags "-fsanitize=address,undefined -fno-omit-frame-pointer")
+endif()
 foreach(example sil_flight takeoff_fault)
   add_test(NAME examples.${example}
            COMMAND ${CMAKE_COMMAND} -DSTEP=run -DPREFIX=${prefix}
                    -DSOURCE=${PROJECT_SOURCE_DIR}/examples/${example}
                    -DBUILD=${CMAKE_CURRENT_BINARY_DIR}/${example} -DEXECUTABLE=${example}
-                   -DCXX=${CMAKE_CXX_COMPILER}
+                   -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${example_flags}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
   set_tests_properties(examples.${example} PROPERTIES FIXTURES_REQUIRED rotorforge_installed TIMEOUT 300)
 endforeach()
