@@ -51,15 +51,19 @@ if [[ -x "$BUILD/bench/export_bench_inputs" ]]; then
   "$PYTHON" "$ROOT/bench/compare/cvxopt_lmi.py" "$OUT/lmi_problems.json" "$OUT/cvxopt_lmi.json"
 fi
 
-# Wall time of the default tuning of the built-in spec, on 1 and on 2 threads.
+# Wall time of the default tuning of the built-in spec, on 1 and on 2 threads; the tuner's
+# CPU time (user + sys) is recorded with it: on a loaded machine it shows the work done.
 if [[ "$TUNE_REPETITIONS" -gt 0 ]] && "$BUILD/design/cli/rotorforge" tune --help >/dev/null 2>&1; then
   for threads in 1 2; do
     for ((i = 0; i < TUNE_REPETITIONS; ++i)); do
       echo "== rotorforge tune --threads $threads (run $((i + 1)))" >&2
-      start=$(date +%s.%N)
-      "$BUILD/design/cli/rotorforge" tune -o "$OUT/tune-$threads-$i" --threads "$threads" --quiet
-      end=$(date +%s.%N)
-      echo "$threads $end $start" | awk '{printf "%d %.3f\n", $1, $2 - $3}' >>"$OUT/tune_wall.txt"
+      TIMEFORMAT="$threads %R %U %S"
+      if { time "$BUILD/design/cli/rotorforge" tune -o "$OUT/tune-$threads-$i" --threads "$threads" \
+             --quiet 2>"$OUT/tune-$threads-$i.log"; } 2>"$OUT/tune-time.txt"; then
+        cat "$OUT/tune-time.txt" >>"$OUT/tune_wall.txt"
+      else
+        echo "run.sh: rotorforge tune --threads $threads failed, see $OUT/tune-$threads-$i.log" >&2
+      fi
     done
   done
 fi

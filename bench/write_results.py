@@ -187,12 +187,13 @@ def main():
             r.target(name, f"{ratio:.1f}x ({fmt_time(rf['cpu_ns'])} vs {fmt_time(cv['seconds'] * 1e9)})", ratio >= 10)
         else:
             r.target(name, "not measured: " + ("bench_lmi did not run" if not rf else "cvxopt did not run"), None)
-    walls = {}
+    walls, cpus = {}, {}  # threads -> wall seconds, CPU seconds (user + sys) of each run
     try:
         for line in open(os.path.join(out_dir, "tune_wall.txt")):
-            t, s = line.split()
-            walls.setdefault(int(t), []).append(float(s))
-    except OSError:
+            t, wall, user, system = line.split()
+            walls.setdefault(int(t), []).append(float(wall))
+            cpus.setdefault(int(t), []).append(float(user) + float(system))
+    except (OSError, ValueError):
         pass
     if 2 in walls:
         w2 = statistics.median(walls[2])
@@ -321,7 +322,7 @@ def main():
         r.add("One tuning evaluation: not measured: the tuning layer was not built.")
     for t in sorted(walls):
         r.add(f"- `rotorforge tune --threads {t}` (built-in spec): "
-              + ", ".join(f"{s:.1f} s" for s in walls[t]) + " wall")
+              + ", ".join(f"{w:.1f} s wall ({c:.1f} s CPU)" for w, c in zip(walls[t], cpus[t])))
     r.add()
 
     with open(results_path, "w") as f:

@@ -17,6 +17,7 @@ void register_compare(CLI::App& app, GlobalOptions& g) {
   struct Options { std::string spec, out, plant, gains; std::vector<std::string> scenarios; };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand("compare", "Every scenario with BSMC and standard backstepping: a table and plots");
+  c->add_flag("-q,--quiet", g.quiet, "Print no progress lines");
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("-o,--output", o->out, "Output folder")->required();
   c->add_option("--plant", o->plant, "design | rigid_body (default: the spec's plant.model)");

@@ -49,6 +49,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
       "design", "LMI + tuning + code generation + verification: DIR/design.json, the header, DIR/report.md, plots");
+  c->add_flag("-q,--quiet", g.quiet, "Print no progress lines");
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("-o,--output", o->out, "Output folder")->required();
   c->add_flag("--no-tune", o->no_tune, "Keep the spec's gains (skip tuning)");

@@ -14,7 +14,6 @@ int main(int argc, char** argv) {
                "controllers (Chen et al., IEEE TIE 2016)"};
   app.set_version_flag("--version", std::string("rotorforge ") + kVersion);
   app.require_subcommand(1);
-  app.fallthrough();  // --quiet may also follow the command
   cli::GlobalOptions g;
   app.add_flag("-q,--quiet", g.quiet, "Print no progress lines");
   cli::register_simulate(app, g);

@@ -20,6 +20,7 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand("simulate", "Fly one scenario; writes DIR/trace.csv and DIR/metrics.json");
+  c->add_flag("-q,--quiet", g.quiet, "Print no progress lines");
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("--scenario", o->scenario, "Scenario name")->capture_default_str();
   c->add_option("--controller", o->controller, "bsmc | backstepping | openloop")->capture_default_str();

@@ -1,9 +1,9 @@
 #include "design/lmi/design_observer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <optional>
-
-#include <Eigen/Eigenvalues>
+#include <sstream>
 
 #include "design/common/errors.hpp"
 #include "design/lmi/design_lmis.hpp"
@@ -19,7 +19,8 @@ void require_valid_parameters(const ObserverProblem& p, const std::vector<Condit
   for (const auto& c : structural) {
     if (c.passed) continue;
     if (c.name == "dimensions") throw InputError("", 0, "observer", c.explanation);
-    if (c.name == "gamma_positive_definite") throw InputError("", 0, "observer.gamma", c.explanation);
+    if (c.name == "gamma_positive_definite")
+      throw InputError("", 0, "observer.gamma", c.explanation);
     if (c.name == "sigma_positive") throw InputError("", 0, "observer.sigma", c.explanation);
   }
   const Objective& o = p.objective;
@@ -27,13 +28,15 @@ void require_valid_parameters(const ObserverProblem& p, const std::vector<Condit
     throw InputError("", 0, "observer.decay_rate", "must be a finite number >= 0");
   const PoleRegion& r = o.region;
   if (r.disk_center.has_value() != r.disk_radius.has_value())
-    throw InputError("", 0, "observer.pole_region", "a disk needs both disk_center and disk_radius");
+    throw InputError("", 0, "observer.pole_region",
+                     "a disk needs both disk_center and disk_radius");
   if (r.has_disk() &&
       (!std::isfinite(*r.disk_center) || !(*r.disk_radius > 0.0) || !std::isfinite(*r.disk_radius)))
     throw InputError("", 0, "observer.pole_region.disk_radius",
                      "the disk needs a finite center and a radius > 0");
   if (r.has_sector() && !(*r.sector_half_angle_deg > 0.0 && *r.sector_half_angle_deg < 90.0))
-    throw InputError("", 0, "observer.pole_region.sector_half_angle_deg", "must lie in (0, 90) degrees");
+    throw InputError("", 0, "observer.pole_region.sector_half_angle_deg",
+                     "must lie in (0, 90) degrees");
 }
 
 struct Attempt {
@@ -61,7 +64,8 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
   // E = [0; 1] satisfies) gives Gamma the same meaning in every design.
   const Eigen::MatrixXd p0 = s.value(m.P);
   const Eigen::MatrixXd ete = p.E.transpose() * p0 * p.E;
-  const double k = 1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ete).eigenvalues().maxCoeff();
+  const double k =
+      1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ete).eigenvalues().maxCoeff();
   a.gains.P = k * p0;
   a.gains.Y = k * s.value(m.Y);
   a.gains.F = k * s.value(m.F);
@@ -75,7 +79,11 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
   if (lmi::has_solution(a.status))
     throw NoSolution("certificate", a.certificate.first_failure + ": " + a.certificate.reason);
   std::string what = p.law == Law::adaptive ? "Theorem 4.1 (51)" : "the fast law's condition";
-  if (alpha > 0.0) what += " with decay rate " + std::to_string(alpha);
+  if (alpha > 0.0) {
+    std::ostringstream rate;
+    rate << alpha;
+    what += " with decay rate " + rate.str() + "/s";
+  }
   if (p.objective.region.has_disk() || p.objective.region.has_sector())
     what += " inside the pole region";
   throw NoSolution("lmi", what + " has no solution (solver: " + lmi::status_name(a.status) + ", " +

@@ -42,7 +42,13 @@ class BlockReader {
 
   void reject_unknown(const std::vector<std::string>& known) const {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+      if (!it->first.IsScalar()) {
+        std::string block = prefix_;
+        if (!block.empty() && block.back() == '.') block.pop_back();
+        throw InputError(file_, line(it->first), block,
+                         "a key must be a plain word, not a list or map");
+      }
+      const std::string key = it->first.Scalar();
       if (std::find(known.begin(), known.end(), key) != known.end()) continue;
       const std::string near = closest_match(key, known);
       throw InputError(

@@ -2,6 +2,7 @@
 // a "did you mean"), check every value's type and bounds, then build the typed Spec with
 // the table's defaults for what is missing. Errors name the file, the line and the key.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -27,8 +28,15 @@ class Loader {
   void validate_map(const YAML::Node& map, const std::string& block) const {
     if (!map.IsMap()) fail(map, block.empty() ? "(top level)" : block, "expected a block of keys");
     for (const auto& kv : map) {
+      if (!kv.first.IsScalar()) fail(kv.first, block.empty() ? "(top level)" : block, "a key must be a plain name");
       const std::string key = kv.first.Scalar();
       const std::string table_path = block.empty() ? key : block + "." + key;
+      // Keys are nested blocks (`vehicle:` then `mass:`), never dotted paths; only the gain
+      // names under tuning.bounds contain a dot (`command_filter.frequency`), as in
+      // tuning.parameters.
+      if ((key.find('.') != std::string::npos && block != "tuning.bounds") || key.find('[') != std::string::npos)
+        fail(kv.first, display(table_path),
+             "unknown key `" + key + "`; write nested blocks (`a:` then `  b:`), not dotted paths");
       const KeyInfo* info = find_key(table_path);
       if (!info) {
         std::string msg = "unknown key `" + key + "`";
@@ -354,7 +362,9 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
     if (!k.tunable) continue;
     const std::string name = k.path.substr(std::string("controller.").size());
     std::array<double, 2> b = {k.tune_min, k.tune_max};
-    const YAML::Node o = L.lookup(root, "tuning.bounds." + name);
+    // Gain names may contain a dot; they are single keys of the bounds block.
+    YAML::Node o;
+    if (root["tuning"] && root["tuning"]["bounds"]) o.reset(root["tuning"]["bounds"][name]);
     if (o && !o.IsNull()) {
       b = {o[0].as<double>(), o[1].as<double>()};
       if (!(b[0] < b[1])) L.fail(o, "tuning.bounds." + name, "inverted bounds: min must be below max");
@@ -383,6 +393,8 @@ const char* const kBuiltinSpecName = "<built-in paper spec>";
 
 Spec load_spec(const std::string& path) {
   if (path.empty()) return load_spec_text(builtin_spec_text(), kBuiltinSpecName);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "SPEC", "is a folder, not a spec file");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, 0, "SPEC", "cannot open the spec for reading");
   std::ostringstream ss;

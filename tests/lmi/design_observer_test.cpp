@@ -19,7 +19,7 @@ void expect_certified(const ObserverDesign& d) {
   // The certificate is recomputed here from the returned matrices, not trusted.
   const Certificate again = certify(d.problem, {d.P, d.Y, d.F, d.L}, d.objective_value);
   EXPECT_TRUE(again.passed) << again.first_failure << ": " << again.reason;
-  EXPECT_LT((d.P * d.L - d.Y).norm(), 1e-9 * d.Y.norm());                         // L = P^-1 Y (52)
+  EXPECT_LT((d.P * d.L - d.Y).norm(), 1e-9 * d.Y.norm());  // L = P^-1 Y (52)
   // The scaling: the largest eigenvalue of E^T P E is 1.
   EXPECT_NEAR(spectral_norm(d.problem.E.transpose() * d.P * d.problem.E), 1.0, 1e-12);
 }

@@ -78,6 +78,10 @@ TEST(ObserverYaml, UnknownKeysNameKeyLineAndTheClosestKnownKey) {
   EXPECT_EQ(nested.field(), "observer.pole_region.disk_centre");
   EXPECT_NE(std::string(nested.what()).find("did you mean 'disk_center'"), std::string::npos);
 
+  const InputError list_key = error_of("observer:\n  ? [A]\n  : 1\n");
+  EXPECT_EQ(list_key.line(), 2);
+  EXPECT_EQ(list_key.field(), "observer");
+
   const InputError far = error_of("observer:\n  colour: blue\n");
   EXPECT_EQ(std::string(far.what()).find("did you mean"), std::string::npos);
 }
@@ -139,9 +143,10 @@ TEST(ObserverYaml, DocumentationTableMatchesTheKeyTable) {
   std::stringstream doc;
   doc << f.rdbuf();
   for (const auto& k : observer_spec_keys()) {
-    const std::string row = "| `" + k.key + "` | " + k.type + " | " + k.default_value + " | " + k.unit +
-                            " | " + k.meaning + " |\n";
-    EXPECT_NE(doc.str().find(row), std::string::npos) << "docs/observer.md lacks or differs in:\n" << row;
+    const std::string row = "| `" + k.key + "` | " + k.type + " | " + k.default_value + " | " +
+                            k.unit + " | " + k.meaning + " |\n";
+    EXPECT_NE(doc.str().find(row), std::string::npos) << "docs/observer.md lacks or differs in:\n"
+                                                      << row;
   }
 }
 

@@ -42,3 +42,21 @@ if(TARGET rotorforge_codegen)
   target_compile_definitions(reliability_parser_tests PRIVATE ROTORFORGE_HAVE_CODEGEN)
 endif()
 gtest_discover_tests(reliability_parser_tests PROPERTIES TIMEOUT 120)
+
+# The same property for the generated headers (float and double), generated at build time by
+# `rotorforge generate` as a user's project would (cmake/RotorforgeGenerate.cmake).
+if(TARGET rotorforge_codegen AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake)
+  set(hostile_spec ${CMAKE_CURRENT_SOURCE_DIR}/hostile_generated.yaml)
+  rotorforge_generate_controller(hostile_double SPEC ${hostile_spec} NAMESPACE hostile_double SCALAR double)
+  rotorforge_generate_controller(hostile_float SPEC ${hostile_spec} NAMESPACE hostile_float SCALAR float)
+  add_executable(reliability_generated_property_tests generated_command_finiteness_test.cpp)
+  target_link_libraries(reliability_generated_property_tests PRIVATE hostile_double hostile_float rotorforge_spec
+                        GTest::gtest_main)
+  target_include_directories(reliability_generated_property_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(reliability_generated_property_tests PRIVATE ${ROTORFORGE_WARNINGS})
+  target_compile_definitions(reliability_generated_property_tests PRIVATE
+    ROTORFORGE_PROPERTY_SAMPLES=${ROTORFORGE_PROPERTY_SAMPLES}
+    ROTORFORGE_HOSTILE_SPEC="${hostile_spec}")
+  gtest_discover_tests(reliability_generated_property_tests PROPERTIES TIMEOUT 120)
+endif()
