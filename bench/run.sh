@@ -15,6 +15,8 @@
 #    ratios and every target marked met / not met.
 # Environment: REPETITIONS (default 5), TUNE_REPETITIONS (default 1; 0 skips the tuning runs),
 # JOBS (build parallelism, default 2), PYTHON (default /usr/bin/python3).
+# To judge a change to a hot path, build before and after in two folders and compare them
+# with bench/ab_compare.py BUILD_A BUILD_B (alternating rounds, medians).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

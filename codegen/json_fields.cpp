@@ -32,6 +32,8 @@ Json JsonFields::parse(const std::string& text) const {
     const std::size_t end = std::min<std::size_t>(e.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
     throw InputError(file_, line, "(syntax)", std::string("malformed JSON: ") + e.what());
+  } catch (const Json::exception& e) {  // a number beyond double, and the like
+    throw InputError(file_, 0, "(syntax)", std::string("malformed JSON: ") + e.what());
   }
 }
 

@@ -2,8 +2,10 @@
 a user would fly many perturbed vehicles at once: the same model and controller as
 plain_python_sim.py (the port of runtime/controller.hpp), every quantity an array over the
 batch. Draw i scales the plant's inertia per axis uniformly in [0.75, 1.45] (the span of
-scenarios II and III, as the tuner's draws); the controller believes the nominal vehicle.
-Draw 0 is the nominal vehicle, whose final state must agree with the plain Python loop's.
+scenarios II and III, the tuner's inertia range); the controller believes the nominal
+vehicle. Draw 0 is the nominal vehicle, whose final state must agree with the plain Python
+loop's. The batch has no per-draw fail-safe branch for non-finite inputs (the count of draws
+that stayed finite is reported) and covers the critically damped command filter only.
 
 Usage: numpy_batch_sim.py PAPER_CASE.json PLAIN.json OUT.json [--batch N] [--duration S]
        [--repeats R] [--seed S]
@@ -31,8 +33,12 @@ def coefficients(v, scale):
 
 
 class BatchController:
+    """runtime/controller.hpp's update() for N vehicles at once (sliding-mode law)."""
+
     def __init__(self, case, n):
         c, v = case["controller"], case["vehicle"]
+        if c["law"] != "sliding_mode" or c["control_filter"] or c["max_rotor_speed"] is not None:
+            raise ValueError("the batch port covers the sliding-mode law, no control filter, no rotor limit")
         self.a, _ = coefficients(v, np.ones((1, 3)))
         self.a = [float(x[0]) for x in self.a]
         self.g = v["gravity"]
@@ -113,6 +119,8 @@ class BatchController:
 
 
 class BatchPlant:
+    """Eq. (9) with ERRATA items 1-5 for N perturbed vehicles; RK4 with the input held."""
+
     def __init__(self, case, scale):
         v = case["vehicle"]
         self.a, (jx, jy, jz) = coefficients(v, scale)

@@ -48,7 +48,7 @@ void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::st
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
     throw InputError(file, 0, "(syntax)", std::string("malformed JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("controller") || !j["controller"].is_object())

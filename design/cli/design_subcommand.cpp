@@ -42,9 +42,14 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   struct Options {
     std::string spec, out;
     bool no_tune = false;
-    std::optional<long> budget;
-    std::optional<long long> seed;
-    std::optional<int> threads;
+    // Plain values and the options' counts: CLI11 2.1 silently drops a negative number
+    // given to a std::optional option, which would hide `--threads -1`.
+    long budget_value = 0;
+    long long seed_value = 0;
+    int threads_value = 0;
+    CLI::Option* budget = nullptr;
+    CLI::Option* seed = nullptr;
+    CLI::Option* threads = nullptr;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
@@ -53,26 +58,26 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("-o,--output", o->out, "Output folder")->required();
   c->add_flag("--no-tune", o->no_tune, "Keep the spec's gains (skip tuning)");
-  c->add_option("--budget", o->budget, "Tuning evaluations (overrides tuning.budget)");
-  c->add_option("--seed", o->seed, "Tuning seed (overrides tuning.seed)");
-  c->add_option("--threads", o->threads, "Simulation threads, 0: one per core (overrides tuning.threads)");
+  o->budget = c->add_option("--budget", o->budget_value, "Tuning evaluations (overrides tuning.budget)");
+  o->seed = c->add_option("--seed", o->seed_value, "Tuning seed (overrides tuning.seed)");
+  o->threads = c->add_option("--threads", o->threads_value, "Simulation threads, 0: one per core (overrides tuning.threads)");
   c->callback([o, &g]() {
     const auto t0 = std::chrono::steady_clock::now();
     auto say = [&](const std::string& line) {
       if (!g.quiet) std::cerr << "design: " << line << "\n";
     };
     spec::Spec s = spec::load_spec(o->spec);
-    if (o->budget) {
-      if (*o->budget < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
-      s.tuning.budget = *o->budget;
+    if (o->budget->count() > 0) {
+      if (o->budget_value < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+      s.tuning.budget = o->budget_value;
     }
-    if (o->seed) {
-      if (*o->seed < 0 || *o->seed > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
-      s.tuning.seed = static_cast<std::uint64_t>(*o->seed);
+    if (o->seed->count() > 0) {
+      if (o->seed_value < 0 || o->seed_value > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
+      s.tuning.seed = static_cast<std::uint64_t>(o->seed_value);
     }
-    if (o->threads) {
-      if (*o->threads < 0 || *o->threads > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
-      s.tuning.threads = *o->threads;
+    if (o->threads->count() > 0) {
+      if (o->threads_value < 0 || o->threads_value > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
+      s.tuning.threads = o->threads_value;
     }
     OutputDir out(o->out);
     DesignReport rep;

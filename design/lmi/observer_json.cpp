@@ -217,6 +217,8 @@ CheckInput read_check_input(const std::string& path) {
     const int line = 1 + static_cast<int>(std::count(
                              text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
     throw InputError(path, line, "", std::string("is not valid JSON: ") + e.what());
+  } catch (const json::exception& e) {  // a number beyond double, and the like
+    throw InputError(path, 0, "", std::string("is not valid JSON: ") + e.what());
   }
   return check_input_from_json(j, path);
 }

@@ -3,7 +3,8 @@
 // block with the time, the reason and the state at that step (design/sim/simulator.hpp).
 // Three ways out, each with a time that physics predicts: free fall beyond the position
 // bound, a roll torque that flips the vehicle to the singular pi/2, and an input so large
-// that the state overflows.
+// that the state overflows. A run that ends before the metrics window must not read as
+// perfect tracking.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +63,21 @@ TEST(DivergenceReport, FreeFallDivergesAtThePositionBoundWithExitZero) {
   EXPECT_LT(dv["state"][10].get<double>(), -45.0);
   // AND the trace stops there instead of running on with a meaningless state
   EXPECT_LE(last_trace_time(r.trace), t + 1e-9);
+}
+
+TEST(DivergenceReport, ADivergenceBeforeTheWindowDoesNotReportPerfectTracking) {
+  // GIVEN the free fall, which leaves the bound at 3.1 s, before the metrics window [5, 20] s
+  TempDir d;
+  const OpenLoopRun r = open_loop(d, "t,U1,U2,U3,U4\n0,0,0,0,0\n");
+  ASSERT_EQ(r.cli.code, 0) << r.cli.err;
+  ASSERT_TRUE(r.metrics["diverged"].get<bool>());
+  ASSERT_LT(r.metrics["divergence"]["time"].get<double>(), 5.0);
+  // THEN the window's errors are absent (null), or describe the run, but are not a perfect 0:
+  // a table of RMS errors must not rank a vehicle that fell out of the sky first
+  for (const char* key : {"rms_position_error", "max_position_error", "rms_altitude_error"}) {
+    const nlohmann::json& v = r.metrics[key];
+    EXPECT_FALSE(v.is_number() && v.get<double>() == 0.0) << key << " = 0 for a run that never reached the window";
+  }
 }
 
 TEST(DivergenceReport, RollTorqueReachesTheSingularAttitude) {

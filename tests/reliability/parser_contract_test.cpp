@@ -79,8 +79,9 @@ std::string load_spec_and_observer(const std::string& text, const std::string& f
 }
 
 TEST(ParserContract, SpecCorpusAndRegressions) {
-  const std::vector<fs::path> files = inputs_of("spec_loader");
-  ASSERT_GE(files.size(), 5u);
+  std::vector<fs::path> files = inputs_of("spec_loader");
+  for (const fs::path& p : inputs_of("observer_block")) files.push_back(p);
+  ASSERT_GE(files.size(), 10u);
   for (const fs::path& p : files) EXPECT_EQ(load_spec_and_observer(slurp(p), "fuzz.yaml"), "") << p;
 }
 
