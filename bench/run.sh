@@ -40,7 +40,10 @@ for b in bench_controller bench_plant bench_simulation bench_tuning bench_lmi; d
     continue
   fi
   echo "== $b" >&2
-  "$exe" --benchmark_repetitions="$REPETITIONS" --benchmark_report_aggregates_only=true \
+  # Repetitions of the benchmarks of a program are interleaved at random, so that a change of
+  # the machine's load during the run spreads over all of them instead of biasing one.
+  "$exe" --benchmark_repetitions="$REPETITIONS" --benchmark_enable_random_interleaving=true \
+         --benchmark_report_aggregates_only=true \
          --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
 done
 

@@ -85,6 +85,11 @@ void MetricsAccumulator::finish(Metrics& m, const model::State& x, const Referen
   m.max_tilt = max_tilt_;
   m.max_rotor_speed = std::sqrt(max_w2_);
   m.final_position_error = position_error(x, r);
+  if (window_samples_ == 0) {
+    // The run never reached the window (it diverged before): its window errors do not
+    // exist, and must not read as perfect tracking (metrics.json writes them as null).
+    m.rms_position_error = m.rms_yaw_error = m.rms_altitude_error = m.max_position_error = NAN;
+  }
   m.has_fault_estimate = have_fault_;
   if (have_fault_) {
     m.fault_error_from = fault_from_;
