@@ -38,6 +38,11 @@ def medians(bench_json):
     return out
 
 
+def natural_key(name):
+    """Sorts closed_loop_duration/5 before /10: digit runs compare as numbers."""
+    return [int(p) if p.isdigit() else p for p in re.split(r"(\d+)", name)]
+
+
 def fmt_time(ns):
     if ns is None:
         return "-"
@@ -201,10 +206,12 @@ def main():
     else:
         r.target("default tuning of the built-in spec <= 60 s wall", "not measured: `rotorforge tune` was not run", None)
     if 1 in walls and 2 in walls:
-        sp = statistics.median(walls[1]) / statistics.median(walls[2])
+        w1, w2 = statistics.median(walls[1]), statistics.median(walls[2])
+        cores = statistics.median(cpus[2]) / w2
+        sp = w1 / w2
         r.target(">= 1.7x faster on 2 threads than on 1",
-                 f"{sp:.2f}x ({statistics.median(walls[1]):.1f} s vs {statistics.median(walls[2]):.1f} s wall; "
-                 "a shared machine cannot give the second core wholly to the tuner)", sp >= 1.7)
+                 f"{sp:.2f}x ({w1:.1f} s vs {w2:.1f} s wall); the 2-thread run had {cores:.2f} cores' worth "
+                 "of CPU on average (the other processes of the shared machine held the rest)", sp >= 1.7)
     else:
         r.target(">= 1.7x faster on 2 threads than on 1", "not measured: `rotorforge tune` was not run", None)
 
@@ -220,7 +227,7 @@ def main():
             "repetition_index", "threads", "aggregate_name", "aggregate_unit", "iterations", "real_time",
             "cpu_time", "time_unit", "cpu_ns", "real_ns"}
     for group in (ctrl, plant, sim, tune, lmi):
-        for name, b in group.items():
+        for name, b in sorted(group.items(), key=lambda kv: natural_key(kv[0])):
             counters = ", ".join(
                 f"{k}={v:.4g}" for k, v in b.items() if k not in skip and isinstance(v, (int, float)))
             rows.append([f"`{name}`", fmt_time(b["cpu_ns"]), fmt_time(b["real_ns"]), counters])
@@ -317,7 +324,8 @@ def main():
     if t1:
         r.add(f"One tuning evaluation (the built-in spec's {int(t1.get('scenarios', 0))} scenarios of 20 s, "
               f"`tuning::Evaluator`): {fmt_time(t1['cpu_ns'])} CPU, {fmt_time(t1['real_ns'])} wall on 1 thread"
-              + (f"; {fmt_time(t2['real_ns'])} wall on 2 threads" if t2 else "") + ".")
+              + (f"; {fmt_time(t2['real_ns'])} wall on 2 threads, {t1['real_ns'] / t2['real_ns']:.2f}x" if t2 else "")
+              + ".")
     else:
         r.add("One tuning evaluation: not measured: the tuning layer was not built.")
     for t in sorted(walls):
