@@ -75,6 +75,27 @@ model::PlantModel parse_plant(const std::string& name) {
   throw InputError("", 0, "--plant", "unknown plant `" + name + "`; expected design or rigid_body");
 }
 
+void add_tuning_overrides(CLI::App* c, TuningOverrides& o) {
+  o.budget = c->add_option("--budget", o.budget_value, "Cost evaluations of the NLopt stages (overrides tuning.budget)");
+  o.seed = c->add_option("--seed", o.seed_value, "Seed of the global stage and the Monte Carlo draws (overrides tuning.seed)");
+  o.threads = c->add_option("--threads", o.threads_value, "Simulation threads, 0: one per core (overrides tuning.threads)");
+}
+
+void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s) {
+  if (o.budget && o.budget->count() > 0) {
+    if (o.budget_value < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+    s.tuning.budget = o.budget_value;
+  }
+  if (o.seed && o.seed->count() > 0) {
+    if (o.seed_value < 0 || o.seed_value > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
+    s.tuning.seed = static_cast<std::uint64_t>(o.seed_value);
+  }
+  if (o.threads && o.threads->count() > 0) {
+    if (o.threads_value < 0 || o.threads_value > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
+    s.tuning.threads = o.threads_value;
+  }
+}
+
 runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law) {
   observer::ObserverProblem p = observer::observer_problem_from_yaml(s.observer, s.file);
   if (!observer_law.empty()) p.law = *observer::law_from_name(observer_law);

@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "design/runs/run_scenario.hpp"
 #include "design/spec/spec.hpp"
 
@@ -16,6 +18,21 @@ spec::Spec load_spec_with_gains(const std::string& spec_file, const std::string&
 void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::string& file);
 
 model::PlantModel parse_plant(const std::string& name);
+
+// --budget, --seed, --threads of `tune` and `design`. Plain values and the options' counts:
+// CLI11 2.1 silently drops a negative number given to a std::optional option, which would
+// hide `--threads -1`.
+struct TuningOverrides {
+  long budget_value = 0;
+  long long seed_value = 0;
+  int threads_value = 0;
+  CLI::Option* budget = nullptr;
+  CLI::Option* seed = nullptr;
+  CLI::Option* threads = nullptr;
+};
+void add_tuning_overrides(CLI::App* command, TuningOverrides& o);
+// Checks the given overrides (the loader never saw them) and applies them to s.tuning.
+void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s);
 
 // Designs the spec's observer (LMI + certificate) as the take-off observer the fault
 // scenarios fly; law overridable ("" = the spec's). NoSolution when the LMI has no answer.

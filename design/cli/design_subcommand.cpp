@@ -42,14 +42,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   struct Options {
     std::string spec, out;
     bool no_tune = false;
-    // Plain values and the options' counts: CLI11 2.1 silently drops a negative number
-    // given to a std::optional option, which would hide `--threads -1`.
-    long budget_value = 0;
-    long long seed_value = 0;
-    int threads_value = 0;
-    CLI::Option* budget = nullptr;
-    CLI::Option* seed = nullptr;
-    CLI::Option* threads = nullptr;
+    TuningOverrides overrides;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
@@ -58,27 +51,14 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("-o,--output", o->out, "Output folder")->required();
   c->add_flag("--no-tune", o->no_tune, "Keep the spec's gains (skip tuning)");
-  o->budget = c->add_option("--budget", o->budget_value, "Tuning evaluations (overrides tuning.budget)");
-  o->seed = c->add_option("--seed", o->seed_value, "Tuning seed (overrides tuning.seed)");
-  o->threads = c->add_option("--threads", o->threads_value, "Simulation threads, 0: one per core (overrides tuning.threads)");
+  add_tuning_overrides(c, o->overrides);
   c->callback([o, &g]() {
     const auto t0 = std::chrono::steady_clock::now();
     auto say = [&](const std::string& line) {
       if (!g.quiet) std::cerr << "design: " << line << "\n";
     };
     spec::Spec s = spec::load_spec(o->spec);
-    if (o->budget->count() > 0) {
-      if (o->budget_value < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
-      s.tuning.budget = o->budget_value;
-    }
-    if (o->seed->count() > 0) {
-      if (o->seed_value < 0 || o->seed_value > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
-      s.tuning.seed = static_cast<std::uint64_t>(o->seed_value);
-    }
-    if (o->threads->count() > 0) {
-      if (o->threads_value < 0 || o->threads_value > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
-      s.tuning.threads = o->threads_value;
-    }
+    apply_tuning_overrides(o->overrides, s);
     OutputDir out(o->out);
     DesignReport rep;
     rep.spec = &s;

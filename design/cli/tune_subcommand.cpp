@@ -22,40 +22,19 @@ namespace rotorforge::cli {
 void register_tune(CLI::App& app, GlobalOptions& g) {
   struct Options {
     std::string spec, out;
-    // Plain values and the options' counts: CLI11 2.1 silently drops a negative number
-    // given to a std::optional option, which would hide `--threads -1`.
-    long budget_value = 0;
-    long long seed_value = 0;
-    int threads_value = 0;
-    CLI::Option* budget = nullptr;
-    CLI::Option* seed = nullptr;
-    CLI::Option* threads = nullptr;
+    TuningOverrides overrides;
     bool quiet = false, json = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand("tune", "Tune the controller gains by simulated tracking cost; writes DIR/gains.json");
   c->add_option("SPEC", o->spec, "Spec file (default: the built-in paper spec)");
   c->add_option("-o,--output", o->out, "Output folder")->required();
-  o->budget = c->add_option("--budget", o->budget_value, "Cost evaluations of the NLopt stages (overrides tuning.budget)");
-  o->seed = c->add_option("--seed", o->seed_value, "Seed of the global stage and the Monte Carlo draws (overrides tuning.seed)");
-  o->threads = c->add_option("--threads", o->threads_value, "Simulation threads, 0: one per core (overrides tuning.threads)");
+  add_tuning_overrides(c, o->overrides);
   c->add_flag("-q,--quiet", o->quiet, "No progress line and no summary");
   c->add_flag("--json", o->json, "Print gains.json on stdout");
   c->callback([o, &g]() {
     spec::Spec s = spec::load_spec(o->spec);
-    // Overrides are checked here: the loader never saw them.
-    if (o->budget->count() > 0) {
-      if (o->budget_value < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
-      s.tuning.budget = o->budget_value;
-    }
-    if (o->seed->count() > 0) {
-      if (o->seed_value < 0 || o->seed_value > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");
-      s.tuning.seed = static_cast<std::uint64_t>(o->seed_value);
-    }
-    if (o->threads->count() > 0) {
-      if (o->threads_value < 0 || o->threads_value > 1024) throw InputError("", 0, "--threads", "must lie in [0, 1024]");
-      s.tuning.threads = o->threads_value;
-    }
+    apply_tuning_overrides(o->overrides, s);
     const bool quiet = g.quiet || o->quiet;
     // Fault scenarios fly with the spec's fault observer, as `simulate` flies them.
     std::optional<runs::TakeoffObserverGains> observer;
