@@ -42,7 +42,7 @@ tuning:
   local_algorithm: bobyqa
   budget: 1200                        # cost evaluations (about a minute on 2 cores)
   seed: 1
-  scenarios: [paper-I, paper-I-offset, paper-II, paper-III]   # with an initial offset, so the reaching phase counts
+  scenarios: [paper-I, paper-I-offset, paper-II, paper-II-filtered, paper-III]   # with an initial offset, so the reaching phase counts
   monte_carlo: 2
   aggregate: mean
   chattering_weight: 1.0e-6           # sign switching chatters by design; weigh tracking first
