@@ -1,5 +1,5 @@
 // The observer problems the LMI benchmarks solve (and bench/compare/cvxopt_lmi.py solves
-// again with cvxopt, from the JSON that export_lmi_problems writes):
+// again with cvxopt, from the JSON that export_bench_inputs writes):
 //   takeoff    the built-in take-off model of Section V-B, (58)-(60), ERRATA items 12-13
 //   hover12    the design model (9) linearised at hover for Table 1 case 1: 12 states, all
 //              measured (C = I, as (60) does for take-off), additive faults on the four

@@ -31,6 +31,9 @@ bool command_available(const std::string& name) {
   return help.find("\n  " + name + " ") != std::string::npos;
 }
 
+// The case's name, not its bytes, in test names and failure messages.
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
 class BadInput : public ::testing::TestWithParam<BadInputCase> {};
 
 TEST_P(BadInput, ExitCodeMessageAndNoOutput) {
