@@ -278,6 +278,10 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   SimulationSettings& sim = s.simulation;
   sim.duration = L.number("simulation.duration");
   sim.step = L.number("simulation.step");
+  // A run of more than 1e8 RK4 steps would never finish (and overflows the step count).
+  if (sim.duration / sim.step > 1e8)
+    L.fail(L.lookup(root, "simulation.step"), "simulation.step",
+           "too small for the duration: more than 1e8 integration steps");
   double init[12];
   L.numbers("simulation.initial_state", init);
   for (int i = 0; i < 12; ++i) sim.initial_state[i] = init[i];

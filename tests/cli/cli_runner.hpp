@@ -1,6 +1,7 @@
 // Runs the rotorforge executable as a user would, capturing exit code, stdout and stderr.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace rotorforge::testing {
 

@@ -123,6 +123,8 @@ std::vector<BadInputCase> make_cases() {
        {"bad.yaml:2: vehicle.inertia", "must be positive"}},
       {"ZeroStep", sim, spec("simulation:\n  step: 0\n"), 2, {"bad.yaml:2: simulation.step", "must be positive"}},
       {"NaNStep", sim, spec("simulation:\n  step: .nan\n"), 2, {"bad.yaml:2: simulation.step", "finite"}},
+      // 20 s / 1e-300 s does not fit the step counter: a bad spec, not an internal error
+      {"StepTooSmallForTheDuration", sim, spec("simulation:\n  step: 1e-300\n"), 2, {"bad.yaml:2: simulation.step"}},
       {"NegativeDuration", sim, spec("simulation:\n  duration: -1\n"), 2,
        {"bad.yaml:2: simulation.duration", "must be positive"}},
       {"ZeroScenarioDuration", sim, spec("scenarios:\n  - name: s\n    duration: 0\n"), 2,

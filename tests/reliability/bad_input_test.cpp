@@ -16,6 +16,11 @@
 #include "tests/reliability/bad_input_cases.hpp"
 
 namespace rotorforge::testing {
+
+// The case's name, not its bytes, in test names and failure messages (found by ADL, so it
+// lives in the case's namespace).
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -30,9 +35,6 @@ bool command_available(const std::string& name) {
   static const std::string help = run_cli("--help").out;
   return help.find("\n  " + name + " ") != std::string::npos;
 }
-
-// The case's name, not its bytes, in test names and failure messages.
-void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
 
 class BadInput : public ::testing::TestWithParam<BadInputCase> {};
 

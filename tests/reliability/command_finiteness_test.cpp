@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -111,6 +112,10 @@ TYPED_TEST(CommandFiniteness, HostileInputsNeverGiveANonFiniteOrOutOfRangeComman
     // WHEN every sample is flown THEN every command has the properties of command_properties.hpp
     const PropertyCounts n = fly_hostile<TypeParam>(v, per_variant, seed++);
     SCOPED_TRACE(v.name);
+    std::printf("%s: %ld samples, %ld non-finite inputs, %ld overflow fallbacks, %ld singular (%ld at exactly pi/2), "
+                "%ld with v6 <= 0, %ld saturated, %ld with a subnormal entry\n",
+                v.name, n.samples, n.non_finite_input, n.overflow_fallback, n.singular, n.exactly_half_pi,
+                n.v6_not_positive, n.saturated, n.subnormal_input);
     expect_every_case_reached<TypeParam>(n, per_variant);
     if (::testing::Test::HasFailure()) return;
   }
