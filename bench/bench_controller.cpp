@@ -40,18 +40,8 @@ ReplayInputs<T, Ref> replay_inputs() {
   for (std::size_t k = 0; k < f.state.size(); ++k) {
     StateSample<T> x{};
     for (int i = 0; i < kStateSize; ++i) x.v[i] = static_cast<T>(f.state[k][i]);
-    const Reference<double>& d = f.reference[k];
-    Ref r{};
-    for (int j = 0; j < 3; ++j) {
-      r.position[j] = static_cast<T>(d.position[j]);
-      r.velocity[j] = static_cast<T>(d.velocity[j]);
-      r.acceleration[j] = static_cast<T>(d.acceleration[j]);
-    }
-    r.yaw = static_cast<T>(d.yaw);
-    r.yaw_rate = static_cast<T>(d.yaw_rate);
-    r.yaw_acceleration = static_cast<T>(d.yaw_acceleration);
     in.x.push_back(x);
-    in.r.push_back(r);
+    in.r.push_back(reference_cast<Ref>(f.reference[k]));
   }
   return in;
 }

@@ -16,6 +16,7 @@
 
 #include "bench/observer_problems.hpp"
 #include "bench/paper_setup.hpp"
+#include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/runs/run_scenario.hpp"
@@ -36,15 +37,6 @@ json matrix(const Eigen::MatrixXd& m) {
 }
 
 json triple(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
-
-const char* switching_name(Switching s) {
-  switch (s) {
-    case Switching::kSign: return "sign";
-    case Switching::kSaturation: return "saturation";
-    case Switching::kTanh: return "tanh";
-  }
-  return "?";
-}
 
 json paper_case() {
   const spec::Spec& s = bench::paper_spec();
@@ -72,7 +64,7 @@ json paper_case() {
                      {"filter_frequency", g.filter_frequency},
                      {"filter_damping", g.filter_damping},
                      {"switching", switching_name(c.switching)},
-                     {"law", c.law == AttitudeLaw::kSlidingMode ? "sliding_mode" : "backstepping"},
+                     {"law", law_name(c.law)},
                      {"control_filter", c.control_filter},
                      {"sample_period", c.sample_period},
                      {"max_rotor_speed", std::isinf(c.max_rotor_speed) ? json(nullptr) : json(c.max_rotor_speed)},

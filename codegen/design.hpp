@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "design/common/setting_names.hpp"
 #include "runtime/controller.hpp"
 
 namespace rotorforge::codegen {
@@ -80,11 +81,5 @@ struct Design {
   // The runtime configuration this design stands for (what the header's Controller runs).
   ControllerConfig<double> controller_config() const noexcept;
 };
-
-const char* law_name(AttitudeLaw law) noexcept;        // sliding_mode | backstepping
-const char* switching_name(Switching s) noexcept;      // sign | saturation | tanh
-// false when the name is unknown.
-bool parse_law(const std::string& name, AttitudeLaw& out) noexcept;
-bool parse_switching(const std::string& name, Switching& out) noexcept;
 
 }  // namespace rotorforge::codegen

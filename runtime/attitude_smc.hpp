@@ -57,7 +57,9 @@ inline AttitudeErrors<T> attitude_errors(const T (&x)[12], const AttitudeTarget<
   AttitudeErrors<T> e{};
   for (int i = 0; i < 3; ++i) {
     T eps = d.angle[i] - x[2 * i];
-    if (i == 2) eps = std::remainder(eps, two_pi);
+    // The yaw error wrapped to [-pi, pi]; remainder returns eps unchanged inside that range,
+    // so it is only called outside it (it is the slowest operation of the update).
+    if (i == 2 && std::fabs(eps) > T(0.5) * two_pi) eps = std::remainder(eps, two_pi);
     e.error[i] = eps;
     e.error_rate[i] = d.rate[i] - x[2 * i + 1];
     e.surface[i] = e.error_rate[i] + c[i] * eps;

@@ -56,13 +56,14 @@ inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, T yaw, T max_tilt,
     v6 = min_vertical_acceleration;
     d.clamped = true;
   }
+  // Ahead of the branch below so that the compiler can fuse the pair into one sincos call.
+  const T cp = std::cos(yaw), sp = std::sin(yaw);
   // |v| scaled by its largest entry so that large finite entries do not overflow.
   const T m = std::fmax(std::fabs(v2), std::fmax(std::fabs(v4), std::fabs(v6)));
   if (m > T(0)) {
     const T a = v2 / m, b = v4 / m, c = v6 / m;
     d.thrust = m * std::sqrt(a * a + b * b + c * c);
   }
-  const T cp = std::cos(yaw), sp = std::sin(yaw);
   T sin_roll = d.thrust > T(0) ? (v2 * sp - v4 * cp) / d.thrust : T(0);
   // |sin_roll| <= 1 exactly; rounding may step past it.
   sin_roll = sin_roll > T(1) ? T(1) : (sin_roll < T(-1) ? T(-1) : sin_roll);

@@ -29,6 +29,23 @@ struct Reference {
   T yaw_acceleration; // [rad/s^2]
 };
 
+// A reference in another scalar type, or in a generated header's own Reference (the same
+// members in its own namespace): Out is any struct with the members of Reference.
+template <class Out, class In>
+Out reference_cast(const In& r) {
+  using S = decltype(Out{}.yaw);
+  Out out{};
+  for (int j = 0; j < 3; ++j) {
+    out.position[j] = static_cast<S>(r.position[j]);
+    out.velocity[j] = static_cast<S>(r.velocity[j]);
+    out.acceleration[j] = static_cast<S>(r.acceleration[j]);
+  }
+  out.yaw = static_cast<S>(r.yaw);
+  out.yaw_rate = static_cast<S>(r.yaw_rate);
+  out.yaw_acceleration = static_cast<S>(r.yaw_acceleration);
+  return out;
+}
+
 template <class T>
 struct Command {
   T u[4];                       // U1..U4 as defined above

@@ -29,8 +29,9 @@ void read_gain(const nlohmann::json& block, const std::string& name, double* out
   auto check = [&](const nlohmann::json& e) {
     if (!e.is_number()) throw InputError(file, 0, field, "expected a number");
     const double x = e.get<double>();
-    if (!std::isfinite(x) || (k && ((k->min_exclusive ? !(x > k->min) : !(x >= k->min)) || x > k->max)))
-      throw InputError(file, 0, field, "value outside the gain's bounds");
+    if (!std::isfinite(x)) throw InputError(file, 0, field, "expected a finite number");
+    const std::string why = k ? spec::bounds_violation(*k, x, e.dump()) : "";
+    if (!why.empty()) throw InputError(file, 0, field, why);
     return x;
   };
   if (n == 1) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/lmi/builtin_models.hpp"
 #include "design/report/metrics_table.hpp"
 
 namespace rotorforge::cli {
@@ -72,10 +73,8 @@ void observer_section(std::ostringstream& o, const observer::ObserverDesign& d) 
   const Eigen::MatrixXd acl = d.problem.A - d.L * d.problem.C;
   const Eigen::VectorXcd ours = acl.eigenvalues();
   // The paper's (61), on the printed A of (59) (ERRATA item 12).
-  Eigen::MatrixXd a_printed(2, 2), l_paper(2, 2);
-  a_printed << 0, 1, -0.005, 0;
-  l_paper << 0.5, -22.5519, 23.5469, 0.5;
-  const Eigen::VectorXcd paper = (a_printed - l_paper).eigenvalues();
+  const Eigen::MatrixXd a_printed = observer::takeoff_printed_problem().A;
+  const Eigen::VectorXcd paper = (a_printed - observer::paper_gain_L()).eigenvalues();
   o << "| observer | poles of A - LC | least damping ratio |\n| --- | --- | ---: |\n"
     << "| this design | " << poles(ours) << " | " << num(min_damping(ours), "%.3f") << " |\n"
     << "| paper (61), printed A, C = I | " << poles(paper) << " | " << num(min_damping(paper), "%.3f") << " |\n\n"

@@ -20,11 +20,18 @@ Plant::Plant(const VehicleParams<double>& params, PlantModel model) noexcept
       mixer_(params, std::numeric_limits<double>::infinity()),
       model_(model) {}
 
-void Plant::derivative(const State& x, const PlantInput& in, State& dx) const noexcept {
-  double u[4];
-  mixer_.to_inputs(in.rotor_speed_squared, u);
-  u[3] += in.thrust_fault;
-  const double varpi = Mixer<double>::gyro_speed(in.rotor_speed_squared);
+ResolvedInput Plant::resolve(const PlantInput& in) const noexcept {
+  ResolvedInput r;
+  mixer_.to_inputs(in.rotor_speed_squared, r.u);
+  r.u[3] += in.thrust_fault;
+  r.varpi = Mixer<double>::gyro_speed(in.rotor_speed_squared);
+  for (int i = 0; i < 6; ++i) r.acceleration_disturbance[i] = in.acceleration_disturbance[i];
+  return r;
+}
+
+void Plant::derivative(const State& x, const ResolvedInput& in, State& dx) const noexcept {
+  const double(&u)[4] = in.u;
+  const double varpi = in.varpi;
   if (model_ == PlantModel::kDesign) {
     design_derivative(x, u, varpi, dx);
   } else if (model_ == PlantModel::kRigidBody) {

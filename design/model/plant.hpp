@@ -31,12 +31,23 @@ struct PlantInput {
   double thrust_fault = 0.0;  // actuator fault added to U4 [m/s^2] (Section IV, eq. 59)
 };
 
+// A PlantInput turned into what (9) reads: U1..U4 on this plant (fault included), the
+// gyroscopic rotor speed varpi and the disturbances. It is constant over an integration step,
+// so RK4 resolves it once rather than at each of its four stages.
+struct ResolvedInput {
+  double u[4];
+  double varpi;
+  double acceleration_disturbance[6];
+};
+
 class Plant {
  public:
   Plant(const VehicleParams<double>& params, PlantModel model) noexcept;
 
+  ResolvedInput resolve(const PlantInput& in) const noexcept;
   // dx/dt at state x under input in.
-  void derivative(const State& x, const PlantInput& in, State& dx) const noexcept;
+  void derivative(const State& x, const ResolvedInput& in, State& dx) const noexcept;
+  void derivative(const State& x, const PlantInput& in, State& dx) const noexcept { derivative(x, resolve(in), dx); }
 
   // The inputs U1..U4 (eq. 10 corrected) that rotor speeds produce on THIS plant.
   void inputs_from_rotors(const double (&w)[4], double (&u)[4]) const noexcept { mixer_.to_inputs(w, u); }

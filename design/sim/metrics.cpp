@@ -5,7 +5,8 @@
 
 namespace rotorforge::sim {
 
-double wrap_angle(double a) noexcept { return std::remainder(a, 2.0 * M_PI); }
+// remainder returns a unchanged within [-pi, pi]; the test spares the call at every sample.
+double wrap_angle(double a) noexcept { return std::fabs(a) <= M_PI ? a : std::remainder(a, 2.0 * M_PI); }
 
 double position_error(const model::State& x, const Reference<double>& r) noexcept {
   const double ex = r.position[0] - x[kX], ey = r.position[1] - x[kY], ez = r.position[2] - x[kZ];
@@ -23,7 +24,11 @@ void MetricsAccumulator::on_control_step(double t, double dt, const model::State
   ++steps_;
   if (c.status & kStatusRotorSaturated) ++saturated_;
   if (c.status & kStatusAttitudeClamped) ++clamped_;
-  max_tilt_ = std::max({max_tilt_, std::fabs(x[kPhi]), std::fabs(x[kTheta])});
+  if (c.status & kStatusNonFiniteInput) ++nonfinite_;
+  if (c.status & kStatusSingularAttitude) ++singular_;
+  // std::max would drop a NaN angle and report the last finite tilt as the run's maximum.
+  if (!std::isfinite(x[kPhi]) || !std::isfinite(x[kTheta])) state_finite_ = false;
+  else max_tilt_ = std::max({max_tilt_, std::fabs(x[kPhi]), std::fabs(x[kTheta])});
   for (double w : c.rotor_speed_squared) max_w2_ = std::max(max_w2_, w);
   // Small tolerance so a window edge on a control instant is included.
   if (t < window_[0] - 1e-9 || t > window_[1] + 1e-9) return;
@@ -82,7 +87,9 @@ void MetricsAccumulator::finish(Metrics& m, const model::State& x, const Referen
   m.control_steps = steps_;
   m.saturation_fraction = steps_ > 0 ? static_cast<double>(saturated_) / steps_ : 0.0;
   m.clamp_fraction = steps_ > 0 ? static_cast<double>(clamped_) / steps_ : 0.0;
-  m.max_tilt = max_tilt_;
+  m.nonfinite_input_fraction = steps_ > 0 ? static_cast<double>(nonfinite_) / steps_ : 0.0;
+  m.singular_attitude_fraction = steps_ > 0 ? static_cast<double>(singular_) / steps_ : 0.0;
+  m.max_tilt = state_finite_ ? max_tilt_ : NAN;
   m.max_rotor_speed = std::sqrt(max_w2_);
   m.final_position_error = position_error(x, r);
   if (window_samples_ == 0) {
@@ -93,8 +100,10 @@ void MetricsAccumulator::finish(Metrics& m, const model::State& x, const Referen
   m.has_fault_estimate = have_fault_;
   if (have_fault_) {
     m.fault_error_from = fault_from_;
-    m.fault_rms_error = fault_samples_ > 0 ? std::sqrt(fault_sum_sq_ / fault_samples_) : 0.0;
-    m.fault_max_error = fault_max_;
+    // No sample from fault_error_from on (a run shorter than that): no error to report, and
+    // not a perfect 0 either.
+    m.fault_rms_error = fault_samples_ > 0 ? std::sqrt(fault_sum_sq_ / fault_samples_) : NAN;
+    m.fault_max_error = fault_samples_ > 0 ? fault_max_ : NAN;
     m.fault_settling_times.clear();
     for (std::size_t i = 0; i < step_times_.size(); ++i) {
       const double end = i + 1 < step_times_.size() ? step_times_[i + 1] : last_fault_t_;

@@ -34,14 +34,16 @@ struct Metrics {
   std::array<double, 4> total_variation = {0, 0, 0, 0};  // sum |U_k - U_{k-1}| in the window
   double saturation_fraction = 0.0;      // control steps whose requested Omega^2 left [0, Omega_max^2]
   double clamp_fraction = 0.0;           // control steps with the desired attitude clamped
-  double max_tilt = 0.0;                 // max over the run of max(|phi|, |theta|) [rad]
+  double nonfinite_input_fraction = 0.0; // control steps the controller refused (kStatusNonFiniteInput)
+  double singular_attitude_fraction = 0.0;  // control steps near |phi|, |theta| = pi/2 (kStatusSingularAttitude)
+  double max_tilt = 0.0;                 // max over the run of max(|phi|, |theta|) [rad]; NaN once the state was not finite
   double max_rotor_speed = 0.0;          // [rad/s], of the commanded (clipped) speeds
   long control_steps = 0;
   Divergence divergence;
   // Fault estimation (present when has_fault_estimate).
   bool has_fault_estimate = false;
-  double fault_rms_error = 0.0;  // of f - f_hat over t >= fault_error_from
-  double fault_max_error = 0.0;
+  double fault_rms_error = 0.0;  // of f - f_hat over t >= fault_error_from; NaN without samples there
+  double fault_max_error = 0.0;  // likewise
   double fault_error_from = 10.0;
   std::vector<double> fault_settling_times;  // per fault step; NaN when it never settles
   double rms_altitude_error = 0.0;           // over the window, for take-off comparisons
@@ -60,7 +62,8 @@ class MetricsAccumulator {
  private:
   std::array<double, 2> window_;
   double sum_sq_pos_ = 0, sum_sq_yaw_ = 0, sum_sq_alt_ = 0, max_pos_ = 0, ise_ = 0, itae_ = 0;
-  long window_samples_ = 0, steps_ = 0, saturated_ = 0, clamped_ = 0;
+  long window_samples_ = 0, steps_ = 0, saturated_ = 0, clamped_ = 0, nonfinite_ = 0, singular_ = 0;
+  bool state_finite_ = true;
   std::array<double, 4> tv_ = {0, 0, 0, 0};
   std::array<double, 4> last_u_ = {0, 0, 0, 0};
   bool have_last_u_ = false;

@@ -25,7 +25,9 @@ nlohmann::json to_json(const Metrics& m) {
   j["total_variation"] = {m.total_variation[0], m.total_variation[1], m.total_variation[2], m.total_variation[3]};
   j["saturation_fraction"] = m.saturation_fraction;
   j["attitude_clamp_fraction"] = m.clamp_fraction;
-  j["max_tilt"] = m.max_tilt;
+  j["nonfinite_input_fraction"] = m.nonfinite_input_fraction;
+  j["singular_attitude_fraction"] = m.singular_attitude_fraction;
+  j["max_tilt"] = number_or_null(m.max_tilt);
   j["max_rotor_speed"] = m.max_rotor_speed;
   j["control_steps"] = m.control_steps;
   j["diverged"] = m.divergence.diverged;
@@ -39,8 +41,8 @@ nlohmann::json to_json(const Metrics& m) {
     j["divergence"] = d;
   }
   if (m.has_fault_estimate) {
-    j["fault_rms_error"] = m.fault_rms_error;
-    j["fault_max_error"] = m.fault_max_error;
+    j["fault_rms_error"] = number_or_null(m.fault_rms_error);
+    j["fault_max_error"] = number_or_null(m.fault_max_error);
     j["fault_error_from"] = m.fault_error_from;
     nlohmann::json st = nlohmann::json::array();
     for (double v : m.fault_settling_times) st.push_back(number_or_null(v));

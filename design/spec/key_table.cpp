@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <sstream>
 
 #include "runtime/gains.hpp"
 
@@ -241,6 +242,16 @@ std::string bounds_text(const KeyInfo& k) {
 }
 
 }  // namespace
+
+std::string bounds_violation(const KeyInfo& k, double x, const std::string& shown) {
+  const bool below = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
+  if (!below && !(x > k.max)) return "";
+  std::ostringstream os;
+  os << "value " << shown << " is outside " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
+  if (!k.unit.empty()) os << " " << k.unit;
+  if (k.min == 0 && k.min_exclusive) os << " (must be positive)";
+  return os.str();
+}
 
 const std::vector<KeyInfo>& key_table() {
   static const std::vector<KeyInfo> table = make_table();

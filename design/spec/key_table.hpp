@@ -40,6 +40,9 @@ struct KeyInfo {
 const std::vector<KeyInfo>& key_table();
 // nullptr when the path is not in the table.
 const KeyInfo* find_key(const std::string& path);
+// "" when x lies within the key's bounds; otherwise the message the loader and every other
+// reader of the key give: "value <shown> is outside [min, max] <unit>".
+std::string bounds_violation(const KeyInfo& k, double x, const std::string& shown);
 // The known children of a block path ("" for the top level), for "did you mean".
 std::vector<std::string> child_keys(const std::string& block_path);
 // Closest known name by edit distance, or "" when nothing is close.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "design/common/errors.hpp"
+#include "design/common/setting_names.hpp"
 #include "design/spec/key_table.hpp"
 #include "design/spec/spec.hpp"
 
@@ -119,14 +120,8 @@ class Loader {
     }
     if (!std::isfinite(x)) fail(v, path, "expected a finite number, got `" + v.Scalar() + "`");
     if (k.type == KeyType::kInteger && x != std::floor(x)) fail(v, path, "expected a whole number, got `" + v.Scalar() + "`");
-    const bool below = k.min_exclusive ? !(x > k.min) : !(x >= k.min);
-    if (below || x > k.max) {
-      std::ostringstream os;
-      os << "value " << v.Scalar() << " is outside " << (k.min_exclusive ? "(" : "[") << k.min << ", " << k.max << "]";
-      if (!k.unit.empty()) os << " " << k.unit;
-      if (k.min == 0 && k.min_exclusive) os << " (must be positive)";
-      fail(v, path, os.str());
-    }
+    const std::string why = bounds_violation(k, x, v.Scalar());
+    if (!why.empty()) fail(v, path, why);
   }
 
   // "scenarios[].noise.power" -> "scenarios[i].noise.power" is resolved by the caller;
@@ -303,8 +298,8 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   c.gains.filter_frequency = L.number("controller.command_filter.frequency");
   c.gains.filter_damping = L.number("controller.command_filter.damping");
   c.gains.control_filter_bandwidth = L.number("controller.control_filter.bandwidth");
-  const std::string sw = L.text("controller.switching");
-  c.switching = sw == "sign" ? Switching::kSign : sw == "tanh" ? Switching::kTanh : Switching::kSaturation;
+  // The key table has already checked the name against sign|saturation|tanh.
+  parse_switching(L.text("controller.switching"), c.switching);
   c.control_filter = L.flag("controller.control_filter.enabled");
   c.sample_period = L.number("controller.sample_period");
   c.max_rotor_speed = L.number("controller.max_rotor_speed");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "design/common/errors.hpp"
+#include "design/common/setting_names.hpp"
 #include "design/tuning/ipopt_refinement.hpp"
 #include "design/tuning/scenario_set.hpp"
 #include "design/tuning/thread_pool.hpp"
@@ -26,15 +27,6 @@ void check_settings(const spec::TuningSettings& t, const std::string& file) {
   if (!(t.peak_rotor_speed_limit >= 0) || !std::isfinite(t.peak_rotor_speed_limit))
     throw InputError(file, t.line, "tuning.peak_rotor_speed_limit", "must be 0 (none) or a positive speed");
   check_plan({t.global_algorithm, t.local_algorithm, t.global_fraction, t.seed}, file, t.line);
-}
-
-const char* switching_name(Switching s) {
-  switch (s) {
-    case Switching::kSign: return "sign";
-    case Switching::kSaturation: return "saturation";
-    case Switching::kTanh: return "tanh";
-  }
-  return "?";
 }
 
 double seconds_since(Clock::time_point t0) {

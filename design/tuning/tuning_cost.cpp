@@ -43,7 +43,9 @@ const char* to_string(TrackingTerm t) noexcept { return t == TrackingTerm::kIse 
 ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s) {
   ScenarioCost c;
   c.scenario = m.scenario;
-  c.max_tilt = m.max_tilt;
+  // A run whose state stopped being finite has no measured peak tilt (NaN): it reached at
+  // least the singular attitude, which is what the tilt constraint of the Ipopt stage sees.
+  c.max_tilt = std::isfinite(m.max_tilt) ? m.max_tilt : M_PI / 2;
   c.max_rotor_speed = m.max_rotor_speed;
   c.tracking = s.tracking == TrackingTerm::kIse ? m.integral_squared_error : m.itae;
   double tv = 0;

@@ -9,20 +9,6 @@
 
 namespace in_the_loop {
 
-template <class GeneratedReference, class S>
-GeneratedReference to_generated(const rotorforge::Reference<double>& r) {
-  GeneratedReference g{};
-  for (int i = 0; i < 3; ++i) {
-    g.position[i] = static_cast<S>(r.position[i]);
-    g.velocity[i] = static_cast<S>(r.velocity[i]);
-    g.acceleration[i] = static_cast<S>(r.acceleration[i]);
-  }
-  g.yaw = static_cast<S>(r.yaw);
-  g.yaw_rate = static_cast<S>(r.yaw_rate);
-  g.yaw_acceleration = static_cast<S>(r.yaw_acceleration);
-  return g;
-}
-
 template <class GeneratedCommand>
 rotorforge::Command<double> to_simulator(const GeneratedCommand& c) {
   rotorforge::Command<double> out{};
@@ -42,7 +28,7 @@ struct Flown {
   rotorforge::Command<double> update(const double (&x)[12], const rotorforge::Reference<double>& r) {
     S xs[12];
     for (int i = 0; i < 12; ++i) xs[i] = static_cast<S>(x[i]);
-    return to_simulator(ctrl.update(xs, to_generated<Ref, S>(r)));
+    return to_simulator(ctrl.update(xs, rotorforge::reference_cast<Ref>(r)));
   }
 };
 

@@ -33,7 +33,7 @@ struct FaultTolerantTakeoff {
   rotorforge::Command<double> update(const double (&x)[12], const rotorforge::Reference<double>& r) {
     // The estimate of the previous sample: what is known when this command is computed.
     controller.set_thrust_fault_estimate(compensate ? observer.fault_estimate()[0] : 0.0);
-    const takeoff::Command c = controller.update(x, in_the_loop::to_generated<takeoff::Reference, double>(r));
+    const takeoff::Command c = controller.update(x, rotorforge::reference_cast<takeoff::Reference>(r));
     const double y[2] = {x[rotorforge::kZ], x[rotorforge::kDZ]};
     const double u[1] = {c.u[3] - gravity};  // (58): the commanded U4 less gravity
     observer.update(y, u);

@@ -38,7 +38,7 @@ struct Lockstep {
 
   explicit Lockstep(const ControllerConfig<double>& c) : runtime(c) {}
   Command<double> update(const double (&x)[12], const Reference<double>& r) {
-    const paper_double::Command g = generated.update(x, in_the_loop::to_generated<paper_double::Reference, double>(r));
+    const paper_double::Command g = generated.update(x, rotorforge::reference_cast<paper_double::Reference>(r));
     const Command<double> rt = runtime.update(x, r);
     ++steps;
     if (!same_command(g, rt)) ++mismatches;
@@ -94,7 +94,7 @@ struct ObserverLockstep {
   long steps = 0, mismatches = 0;
 
   Command<double> update(const double (&x)[12], const Reference<double>& r) {
-    const paper_double::Command c = ctrl.update(x, in_the_loop::to_generated<paper_double::Reference, double>(r));
+    const paper_double::Command c = ctrl.update(x, rotorforge::reference_cast<paper_double::Reference>(r));
     const double y[2] = {x[kZ], x[kDZ]};
     const double u[1] = {c.u[3] - gravity};  // (58): u = U4 - g
     generated.update(y, u);

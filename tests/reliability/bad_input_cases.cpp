@@ -198,7 +198,7 @@ std::vector<BadInputCase> make_cases() {
       {"GainsJsonTruncated", "simulate --gains {dir}/gains.json -o {out}", gains("{\"controller\": {\"c\": [1, 2"), 2,
        {"gains.json: (syntax)", "malformed JSON"}},
       {"GainsJsonOutOfBounds", "simulate --gains {dir}/gains.json -o {out}",
-       gains("{\"controller\": {\"c\": [1, 2, -3]}}"), 2, {"gains.json: controller.c", "bounds"}},
+       gains("{\"controller\": {\"c\": [1, 2, -3]}}"), 2, {"gains.json: controller.c", "value -3 is outside (0, 10000] 1/s"}},
       {"GainsJsonWrongSize", "simulate --gains {dir}/gains.json -o {out}", gains("{\"controller\": {\"rho\": [1, 2]}}"),
        2, {"gains.json: controller.rho", "6 numbers"}},
       {"GainsJsonNumberOverflow", "simulate --gains {dir}/gains.json -o {out}",

@@ -52,21 +52,7 @@ ControllerConfig<T> cast_config(const ControllerConfig<double>& d) {
   return c;
 }
 
-// The generated header's types are its own (NS::detail); copy across field by field.
-template <class GenReference, class T>
-GenReference to_generated(const Reference<T>& r) {
-  GenReference g{};
-  for (int j = 0; j < 3; ++j) {
-    g.position[j] = r.position[j];
-    g.velocity[j] = r.velocity[j];
-    g.acceleration[j] = r.acceleration[j];
-  }
-  g.yaw = r.yaw;
-  g.yaw_rate = r.yaw_rate;
-  g.yaw_acceleration = r.yaw_acceleration;
-  return g;
-}
-
+// The generated header's types are its own (NS::detail); copy the command across field by field.
 template <class T, class GenCommand>
 Command<T> from_generated(const GenCommand& g) {
   Command<T> c{};
@@ -100,7 +86,7 @@ void fly_generated(const char* name, long samples, std::uint64_t seed) {
     const HostileSample<T> h = gen.next();
     generated.set_thrust_fault_estimate(h.fault_estimate);
     twin.set_thrust_fault_estimate(h.fault_estimate);
-    const Command<T> c = from_generated<T>(generated.update(h.x, to_generated<GenReference>(h.r)));
+    const Command<T> c = from_generated<T>(generated.update(h.x, reference_cast<GenReference>(h.r)));
     const Command<T> t = twin.update(h.x, h.r);
     std::string why = check_command(h, c, safe, max_sq, config.min_vertical_acceleration, twin.diagnostics(), n);
     if (why.empty() && !same_command(c, t)) why = "differs from the runtime controller of the same design";

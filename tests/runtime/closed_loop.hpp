@@ -28,21 +28,6 @@ ControllerConfig<T> paper_config(T sample_period = T(0.001)) {
   return c;
 }
 
-// The plant's double reference in the controller's scalar type.
-template <class T>
-Reference<T> cast_reference(const Reference<double>& r) {
-  Reference<T> out{};
-  for (int j = 0; j < 3; ++j) {
-    out.position[j] = static_cast<T>(r.position[j]);
-    out.velocity[j] = static_cast<T>(r.velocity[j]);
-    out.acceleration[j] = static_cast<T>(r.acceleration[j]);
-  }
-  out.yaw = static_cast<T>(r.yaw);
-  out.yaw_rate = static_cast<T>(r.yaw_rate);
-  out.yaw_acceleration = static_cast<T>(r.yaw_acceleration);
-  return out;
-}
-
 struct TrackingResult {
   double rms_position_error = 0.0;  // over the window
   double max_position_error = 0.0;  // over the window
@@ -75,7 +60,7 @@ TrackingResult fly_paper_reference(const ControllerConfig<T>& config, Actuation 
     const Reference<double> r = paper_reference(t);
     T xs[12];
     for (int i = 0; i < 12; ++i) xs[i] = static_cast<T>(x[i]);
-    const Command<T> cmd = controller.update(xs, cast_reference<T>(r));
+    const Command<T> cmd = controller.update(xs, reference_cast<Reference<T>>(r));
     if (cmd.status & kStatusRotorSaturated) ++saturated;
     if (t >= window_start) {
       const double ex = r.position[0] - x[kX], ey = r.position[1] - x[kY];

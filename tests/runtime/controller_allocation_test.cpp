@@ -12,6 +12,12 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+// GCC pairs the inlined delete below with the library's new (not this replacement) and
+// warns of a mismatch; both sides of the pair are the replacements, on malloc and free.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 void* operator new(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -43,7 +49,7 @@ long allocations_during_flight(const ControllerConfig<T>& config) {
   T xs[12];
   long counted = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Reference<T> rs = testing::cast_reference<T>(testing::paper_reference(k * 1e-3));
+    const Reference<T> rs = reference_cast<Reference<T>>(testing::paper_reference(k * 1e-3));
     for (int i = 0; i < 12; ++i) xs[i] = static_cast<T>(x[i]);
     if (k == 1000) xs[3] = std::numeric_limits<T>::quiet_NaN();  // the fail-safe path too
     const long before = g_allocations.load();
