@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Fuzzes the parsers that read user files: builds the libFuzzer targets of tests/fuzz in
-# build-fuzz with clang (the `fuzz` preset of CMakePresets.json: ASan + UBSan + coverage),
-# checks that every seed of tests/fuzz/corpus/<target>/ passes, then mutates from the seeds
+# build-sanitize (the `sanitize` preset of CMakePresets.json: clang, ASan + UBSan + coverage;
+# after scripts/sanitize.sh nothing is left to build), checks that every seed of
+# tests/fuzz/corpus/<target>/ passes, then mutates from the seeds
 # for FUZZ_SECONDS (default 60) per target. Exit status: non-zero on any crash, sanitizer
 # report, escaped exception, leak, timeout or out-of-memory; the offending input is kept in
-# build-fuzz/findings/<target>/ and printed as a base64 line to paste into a regression test.
+# build-sanitize/findings/<target>/ and printed as a base64 line to paste into a regression test.
 #   FUZZ_SECONDS=300 scripts/fuzz.sh            # longer
 #   FUZZ_TARGETS="spec_loader" scripts/fuzz.sh  # one target
 #   FUZZ_SEED=1 scripts/fuzz.sh                 # reproducible mutation sequence
@@ -12,10 +13,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${FUZZ_SECONDS:-60}
-build=build-fuzz
+build=build-sanitize
 jobs=${FUZZ_BUILD_JOBS:-$(nproc)}
 
-cmake --preset fuzz >/dev/null
+cmake --preset sanitize >/dev/null
 cmake --build --preset fuzz -j"$jobs"
 
 targets=${FUZZ_TARGETS:-}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds every target with AddressSanitizer and UndefinedBehaviorSanitizer (the `sanitize`
-# preset of CMakePresets.json: build-sanitize, -O1 -g1, assertions on; -g1 keeps the line
-# tables that symbolized reports need, at a fraction of the build time of -g) and runs the whole
+# preset of CMakePresets.json: clang, build-sanitize, -O1 with line tables, assertions on;
+# the same build holds the libFuzzer targets of scripts/fuzz.sh) and runs the whole
 # ctest suite under them: halt on the first error, leak detection on. The rotorforge
 # processes that the CLI tests start inherit the options, so they are checked too: every
 # AddressSanitizer and LeakSanitizer report is also written to build-sanitize/sanitizer-logs/,

@@ -10,8 +10,6 @@ namespace rotorforge::observer {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 double max_eig(const Eigen::MatrixXd& m) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (m + m.transpose()))
       .eigenvalues()
@@ -163,14 +161,14 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
         "a pole lies " + number(worst) + " from the disk center, radius " + number(r)));
   }
   if (obj.region.has_sector()) {
-    const double th = *obj.region.sector_half_angle_deg * kPi / 180.0;
+    const double th = *obj.region.sector_half_angle_deg * M_PI / 180.0;
     const Eigen::MatrixXd he = q + q.transpose(), sk = q - q.transpose();
     const double v = max_eig(
         blocks(std::sin(th) * he, std::cos(th) * sk, -std::cos(th) * sk, std::sin(th) * he));
     cs.push_back(make_condition("sector_lmi", "max eig(sector LMI) / ||P|| < 0", v / pn,
                                 Relation::less, -tol.strict, "the damping-sector condition fails"));
     double worst = 0.0;  // angle of -z from the positive real axis, degrees
-    for (const auto& z : cert.poles) worst = std::max(worst, std::abs(std::arg(-z)) * 180.0 / kPi);
+    for (const auto& z : cert.poles) worst = std::max(worst, std::abs(std::arg(-z)) * 180.0 / M_PI);
     cs.push_back(make_condition("poles_in_sector",
                                 "max angle of a pole from the negative real axis < theta [deg]",
                                 worst, Relation::less, *obj.region.sector_half_angle_deg,

@@ -6,9 +6,6 @@
 
 namespace rotorforge::observer {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
   using lmi::AffineExpr;
@@ -40,7 +37,7 @@ ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
     prob.add(lmi::symmetric_block(-rad * Pe, Q - c * Pe, -rad * Pe) < 0.0, "disk");
   }
   if (obj.region.has_sector()) {
-    const double th = *obj.region.sector_half_angle_deg * kPi / 180.0;
+    const double th = *obj.region.sector_half_angle_deg * M_PI / 180.0;
     const AffineExpr skew = Q - Q.transpose();
     prob.add(
         lmi::symmetric_block(std::sin(th) * HeQ, std::cos(th) * skew, std::sin(th) * HeQ) < 0.0,

@@ -39,6 +39,12 @@ inline CliResult run_cli(const std::string& args) {
   return r;
 }
 
+// Whether `rotorforge --help` lists the command (a row of a table may name the command it needs).
+inline bool command_available(const std::string& name) {
+  static const std::string help = run_cli("--help").out;
+  return help.find("\n  " + name + " ") != std::string::npos;
+}
+
 // A fresh, empty temporary folder, removed at the end of the test.
 class TempDir {
  public:

@@ -13,8 +13,6 @@
 namespace rotorforge::codegen {
 namespace {
 
-std::string read(const std::string& path) { return testing::read_file(path); }
-
 // The design's numbers by the name the header assigns them to (`c.<name> = <literal>;`),
 // written out here independently of the generator's own tables.
 std::map<std::string, double> expected_config(const Design& d) {
@@ -63,7 +61,7 @@ bool parses_to(const std::string& literal, double design_value) {
 
 template <class T>
 void check_header(const std::string& header_path, const Design& d) {
-  const std::string h = read(header_path);
+  const std::string h = testing::read_file(header_path);
   // The configuration: every `c.<name> = <number>;` line, each design number exactly once.
   std::map<std::string, double> expected = expected_config(d);
   const std::size_t begin = h.find("controller_config() noexcept {"), end = h.find("return c;", begin);
@@ -106,11 +104,11 @@ void check_header(const std::string& header_path, const Design& d) {
   EXPECT_TRUE(parses_to<T>(m[1], o.sigma));
 }
 
-Design paper_design() { return read_design_json(read(PAPER_DOUBLE_DESIGN), PAPER_DOUBLE_DESIGN); }
+Design paper_design_from_file() { return read_design_json(testing::read_file(PAPER_DOUBLE_DESIGN), PAPER_DOUBLE_DESIGN); }
 
-TEST(HeaderNumbers, DoubleHeaderHoldsTheDesignsExactBits) { check_header<double>(PAPER_DOUBLE_HEADER, paper_design()); }
+TEST(HeaderNumbers, DoubleHeaderHoldsTheDesignsExactBits) { check_header<double>(PAPER_DOUBLE_HEADER, paper_design_from_file()); }
 
-TEST(HeaderNumbers, FloatHeaderHoldsTheNearestFloats) { check_header<float>(PAPER_FLOAT_HEADER, paper_design()); }
+TEST(HeaderNumbers, FloatHeaderHoldsTheNearestFloats) { check_header<float>(PAPER_FLOAT_HEADER, paper_design_from_file()); }
 
 }  // namespace
 }  // namespace rotorforge::codegen

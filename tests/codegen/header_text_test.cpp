@@ -18,8 +18,6 @@
 namespace rotorforge::codegen {
 namespace {
 
-std::string read(const std::string& path) { return testing::read_file(path); }
-
 // The design the build generated paper_double.hpp from (examples/paper.yaml with the
 // overrides of tests/codegen/CMakeLists.txt).
 Design paper_double_design() {
@@ -30,7 +28,7 @@ Design paper_double_design() {
 
 TEST(HeaderText, RegeneratingGivesIdenticalBytes) {
   // GIVEN the header the build generated with the rotorforge tool
-  const std::string built = read(PAPER_DOUBLE_HEADER);
+  const std::string built = testing::read_file(PAPER_DOUBLE_HEADER);
   ASSERT_FALSE(built.empty());
   // WHEN the same design is rendered again, twice, in this process
   const Design d = paper_double_design();
@@ -44,16 +42,16 @@ TEST(HeaderText, RegeneratingGivesIdenticalBytes) {
 TEST(HeaderText, TheHeaderRenderedFromDesignJsonEqualsTheOneFromTheSpec) {
   // The build rendered paper_double.hpp from the spec and again from the design.json the
   // first run wrote (gen_paper_redo): design.json holds the whole design.
-  EXPECT_EQ(read(PAPER_REDO_HEADER), read(PAPER_DOUBLE_HEADER));
-  const Design from_file = read_design_json(read(PAPER_DOUBLE_DESIGN), PAPER_DOUBLE_DESIGN);
-  EXPECT_EQ(render_header(from_file, "design.json").text, read(PAPER_DOUBLE_HEADER));
+  EXPECT_EQ(testing::read_file(PAPER_REDO_HEADER), testing::read_file(PAPER_DOUBLE_HEADER));
+  const Design from_file = read_design_json(testing::read_file(PAPER_DOUBLE_DESIGN), PAPER_DOUBLE_DESIGN);
+  EXPECT_EQ(render_header(from_file, "design.json").text, testing::read_file(PAPER_DOUBLE_HEADER));
 }
 
 TEST(HeaderText, BannerNamesTheSpecHashAndToolVersionAndHasNoTimestamp) {
-  const std::string h = read(PAPER_DOUBLE_HEADER);
+  const std::string h = testing::read_file(PAPER_DOUBLE_HEADER);
   const std::string banner = h.substr(0, h.find("#ifndef"));
   EXPECT_NE(banner.find("DO NOT EDIT"), std::string::npos);
-  EXPECT_NE(banner.find(hash_hex(fnv1a64(read(ROTORFORGE_SOURCE_DIR "/examples/paper.yaml")))), std::string::npos);
+  EXPECT_NE(banner.find(hash_hex(fnv1a64(testing::read_file(ROTORFORGE_SOURCE_DIR "/examples/paper.yaml")))), std::string::npos);
   EXPECT_NE(banner.find(std::string("rotorforge ") + kVersion), std::string::npos);
   EXPECT_FALSE(std::regex_search(h, std::regex(R"(\b20[0-9][0-9]-[01][0-9]-[0-3][0-9]\b|\b[0-2][0-9]:[0-5][0-9]:[0-5][0-9]\b)")));
   // The gains are documented with their unit and meaning.
@@ -62,7 +60,7 @@ TEST(HeaderText, BannerNamesTheSpecHashAndToolVersionAndHasNoTimestamp) {
 }
 
 TEST(HeaderText, IsSelfContained) {
-  const std::string h = read(PAPER_DOUBLE_HEADER);
+  const std::string h = testing::read_file(PAPER_DOUBLE_HEADER);
   EXPECT_EQ(h.find("#include \""), std::string::npos);
   const std::regex include("#include <([^>]+)>");
   for (auto it = std::sregex_iterator(h.begin(), h.end(), include); it != std::sregex_iterator(); ++it) {

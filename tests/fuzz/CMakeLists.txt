@@ -1,11 +1,12 @@
 # libFuzzer targets for the parsers that read user files (-DROTORFORGE_FUZZ=ON, clang only;
-# scripts/fuzz.sh and the `fuzz` preset of CMakePresets.json configure build-fuzz this way).
+# the `sanitize` preset of CMakePresets.json configures build-sanitize this way, for the tests
+# and scripts/fuzz.sh).
 # Each target links -fsanitize=fuzzer,address,undefined; the libraries it exercises get the
 # same sanitizers and coverage instrumentation when configured with the preset's
 # CMAKE_CXX_FLAGS (-fsanitize=fuzzer-no-link) and ROTORFORGE_SANITIZE=ON.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "ROTORFORGE_FUZZ needs clang for libFuzzer; configure with "
-                      "-DCMAKE_CXX_COMPILER=clang++ (or use `cmake --preset fuzz`)")
+                      "-DCMAKE_CXX_COMPILER=clang++ (or use `cmake --preset sanitize`)")
 endif()
 
 set(ROTORFORGE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

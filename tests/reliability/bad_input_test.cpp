@@ -30,18 +30,12 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-// Commands of this build, from `rotorforge --help`.
-bool command_available(const std::string& name) {
-  static const std::string help = run_cli("--help").out;
-  return help.find("\n  " + name + " ") != std::string::npos;
-}
-
 class BadInput : public ::testing::TestWithParam<BadInputCase> {};
 
 TEST_P(BadInput, ExitCodeMessageAndNoOutput) {
   const BadInputCase& c = GetParam();
-  if (!c.needs.empty() && !command_available(c.needs))
-    GTEST_SKIP() << "pending " << c.needs << ": the command is not in this build";
+  // Every command is in the build: a row whose command went missing fails rather than skips.
+  if (!c.needs.empty()) ASSERT_TRUE(command_available(c.needs)) << "this build has no " << c.needs << " command";
   // GIVEN a folder with an existing file and the case's input files
   TempDir d;
   d.write("keep.txt", "existing output\n");

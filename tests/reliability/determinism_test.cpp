@@ -37,11 +37,6 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   }
 }
 
-bool command_available(const std::string& name) {
-  static const std::string help = run_cli("--help").out;
-  return help.find("\n  " + name + " ") != std::string::npos;
-}
-
 TEST(Determinism, SimulateScenarioThreeWithNoiseIsByteIdentical) {
   // GIVEN scenario III (noise seeded from the spec) WHEN simulated twice
   TempDir d;
@@ -112,7 +107,7 @@ TEST(Determinism, TuneGivesTheSameGainsWithOneAndTwoThreads) {
 }
 
 TEST(Determinism, GenerateGivesTheSameDesignAndHeader) {
-  if (!command_available("generate")) GTEST_SKIP() << "pending generate";
+  ASSERT_TRUE(command_available("generate")) << "this build has no generate command";
   // GIVEN the built-in paper spec (with its observer) WHEN generated twice
   TempDir d;
   for (const char* run : {"a", "b"}) {
@@ -130,7 +125,7 @@ TEST(Determinism, GenerateGivesTheSameDesignAndHeader) {
 }
 
 TEST(Determinism, DesignGivesTheSameDesignAndHeader) {
-  if (!command_available("design")) GTEST_SKIP() << "pending design";
+  ASSERT_TRUE(command_available("design")) << "this build has no design command";
   TempDir d;
   const fs::path spec = d.write("small.yaml", kSmallTuning);
   for (const char* run : {"a", "b"}) {

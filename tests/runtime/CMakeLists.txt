@@ -32,8 +32,9 @@ foreach(header ${ROTORFORGE_RUNTIME_HEADERS})
 endforeach()
 add_library(rotorforge_runtime_standalone OBJECT ${standalone_sources})
 target_include_directories(rotorforge_runtime_standalone PRIVATE ${PROJECT_SOURCE_DIR})
+# Never a unity build: each header must compile on its own, in a file of its own.
 set_target_properties(rotorforge_runtime_standalone PROPERTIES
-  CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF UNITY_BUILD OFF)
 target_compile_options(rotorforge_runtime_standalone PRIVATE
   -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror -fno-exceptions -fno-rtti)
 add_dependencies(rotorforge_runtime_tests rotorforge_runtime_standalone)
