@@ -22,14 +22,35 @@ std::string gp_quote(const std::string& s) {
   return out + "'";
 }
 
+namespace {
+
+// For /bin/sh: inside single quotes only ' itself needs care ('\'').
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+}  // namespace
+
 bool run_gnuplot(const std::string& script, const std::string& workdir) {
   if (!gnuplot_available()) return false;
-  const std::string path = workdir + "/.plot-" + std::to_string(::getpid()) + ".gp";
+  // gnuplot runs inside workdir (the scripts name their data and image files relative to
+  // it), so it is given the script's name there, not a path that may itself be relative.
+  const std::string name = ".plot-" + std::to_string(::getpid()) + ".gp";
+  const std::string path = workdir + "/" + name;
   {
     std::ofstream f(path);
     f << script;
+    if (!f) {
+      std::cerr << "warning: gnuplot skipped: cannot write " << path << "\n";
+      return false;
+    }
   }
-  const std::string cmd = "cd " + gp_quote(workdir) + " && gnuplot " + gp_quote(path) + " 2>&1";
+  const std::string cmd = "cd " + shell_quote(workdir) + " && gnuplot " + shell_quote(name) + " 2>&1";
   FILE* p = ::popen(cmd.c_str(), "r");
   std::string out;
   if (p) {

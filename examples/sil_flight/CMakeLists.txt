@@ -10,10 +10,17 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 find_package(rotorforge 0.1 REQUIRED)
 
-# The controller header, generated at build time from the paper's spec (regenerated when
-# the spec changes): namespace sil, double precision.
-rotorforge_generate_controller(sil_controller SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../paper.yaml
-                               NAMESPACE sil SCALAR double)
+# The controller header, generated at build time (regenerated when its input changes):
+# namespace sil, double precision. From a saved design when SIL_DESIGN names one (the
+# design.json of `rotorforge design`, tuned gains and all: scripts/main.sh flies the design
+# it has just made), otherwise from the paper's spec with the spec's own gains.
+set(SIL_DESIGN "" CACHE FILEPATH "design.json to fly (empty: generate from examples/paper.yaml)")
+if(SIL_DESIGN)
+  rotorforge_generate_controller(sil_controller DESIGN ${SIL_DESIGN} NAMESPACE sil SCALAR double)
+else()
+  rotorforge_generate_controller(sil_controller SPEC ${CMAKE_CURRENT_SOURCE_DIR}/../paper.yaml
+                                 NAMESPACE sil SCALAR double)
+endif()
 
 add_executable(sil_flight main.cpp)
 target_include_directories(sil_flight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

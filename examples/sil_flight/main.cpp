@@ -1,5 +1,5 @@
-// Software-in-the-loop flight: the controller generated from examples/paper.yaml (header
-// sil_controller.hpp, namespace sil) flies the paper's reference {cos t, sin t, 0.5 t,
+// Software-in-the-loop flight: the generated controller (header sil_controller.hpp, namespace
+// sil; from the design.json given as SIL_DESIGN, or from examples/paper.yaml) flies the paper's reference {cos t, sin t, 0.5 t,
 // sin 0.5 t} (Section V.A) against rotorforge's simulated plant, in scenario I (the nominal
 // vehicle) and scenario II (plant inertia 25 % below nominal). Prints the tracking metrics
 // over the window [5, 20] s; exits with 1 when a run diverges or its RMS position error
@@ -15,8 +15,9 @@
 
 namespace {
 
-// The paper's gains track the helix to about 2 cm on both scenarios; 5 cm leaves room for
-// small changes of the gains while still catching a controller that does not track.
+// The spec's starting gains track the helix to about 2 cm on both scenarios, the tuned ones
+// to about 1.2 cm; 5 cm leaves room for other gains while still catching a controller that
+// does not track.
 constexpr double kMaxRmsPositionError = 0.05;  // [m]
 
 }  // namespace

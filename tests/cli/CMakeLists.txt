@@ -1,5 +1,6 @@
-add_executable(cli_tests cli_test.cpp)
+add_executable(cli_tests cli_test.cpp plots_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(cli_tests PRIVATE ${ROTORFORGE_WARNINGS})
 target_compile_definitions(cli_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>"
                                              ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -27,16 +27,24 @@ inline std::string read_file(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// args is a shell-quoted argument string.
-inline CliResult run_cli(const std::string& args) {
+// Runs a shell command line (the rotorforge executable and its arguments) and captures it.
+inline CliResult run_cli_command(const std::string& command) {
   static int counter = 0;
   const std::string base = "/tmp/rf-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const std::string cmd = std::string(ROTORFORGE_EXE) + " " + args + " >" + base + ".out 2>" + base + ".err";
+  const std::string cmd = "( " + command + " ) >" + base + ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
   CliResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(base + ".out"), read_file(base + ".err")};
   std::filesystem::remove(base + ".out");
   std::filesystem::remove(base + ".err");
   return r;
+}
+
+// args is a shell-quoted argument string.
+inline CliResult run_cli(const std::string& args) { return run_cli_command(std::string(ROTORFORGE_EXE) + " " + args); }
+
+// run_cli from the working directory dir, so that relative paths in args resolve there.
+inline CliResult run_cli_in(const std::filesystem::path& dir, const std::string& args) {
+  return run_cli_command("cd '" + dir.string() + "' && " + std::string(ROTORFORGE_EXE) + " " + args);
 }
 
 // Whether `rotorforge --help` lists the command (a row of a table may name the command it needs).

@@ -35,7 +35,9 @@ class BadInput : public ::testing::TestWithParam<BadInputCase> {};
 TEST_P(BadInput, ExitCodeMessageAndNoOutput) {
   const BadInputCase& c = GetParam();
   // Every command is in the build: a row whose command went missing fails rather than skips.
-  if (!c.needs.empty()) ASSERT_TRUE(command_available(c.needs)) << "this build has no " << c.needs << " command";
+  if (!c.needs.empty()) {
+    ASSERT_TRUE(command_available(c.needs)) << "this build has no " << c.needs << " command";
+  }
   // GIVEN a folder with an existing file and the case's input files
   TempDir d;
   d.write("keep.txt", "existing output\n");
