@@ -1,9 +1,9 @@
 // Software-in-the-loop flight: the generated controller (header sil_controller.hpp, namespace
-// sil; from the design.json given as SIL_DESIGN, or from examples/paper.yaml) flies the paper's reference {cos t, sin t, 0.5 t,
-// sin 0.5 t} (Section V.A) against rotorforge's simulated plant, in scenario I (the nominal
-// vehicle) and scenario II (plant inertia 25 % below nominal). Prints the tracking metrics
-// over the window [5, 20] s; exits with 1 when a run diverges or its RMS position error
-// exceeds kMaxRmsPositionError.
+// sil; from the design.json given as SIL_DESIGN, or from examples/paper.yaml) flies the
+// paper's reference {cos t, sin t, 0.5 t, sin 0.5 t} (Section V.A) against rotorforge's
+// simulated plant, in scenario I (the nominal vehicle) and scenario II (plant inertia 25 %
+// below nominal). Prints the tracking metrics over the window [5, 20] s; exits with 1 when a
+// run diverges or its RMS position error exceeds kMaxRmsPositionError.
 #include <cstdio>
 #include <string>
 
