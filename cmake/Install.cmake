@@ -1,7 +1,7 @@
 # `cmake --install`: the rotorforge tool, the runtime headers, the simulator libraries an
 # application needs to fly a generated controller in the loop (rotorforge_common,
-# rotorforge_model, rotorforge_sim and their headers), and a CMake package so that another
-# project can
+# rotorforge_model, rotorforge_sim and their headers), a pkg-config file, and a CMake package
+# so that another project can
 #     find_package(rotorforge 0.1 REQUIRED)
 #     rotorforge_generate_controller(my_ctrl SPEC quad.yaml)
 #     target_link_libraries(app PRIVATE my_ctrl rotorforge::sim)
@@ -71,3 +71,11 @@ install(FILES ${PROJECT_BINARY_DIR}/rotorforgeConfig.cmake ${PROJECT_BINARY_DIR}
               ${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake
         DESTINATION ${ROTORFORGE_INSTALL_CMAKEDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/examples/paper.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorforge)
+
+# pkg-config: `pkg-config --cflags rotorforge` for the runtime headers, `--variable=rotorforge`
+# for the generator. The prefix is found from the file's own folder, so an install with
+# `cmake --install --prefix P` anywhere works.
+set(ROTORFORGE_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH ROTORFORGE_PC_TO_PREFIX /prefix/${ROTORFORGE_PC_DIR} /prefix)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/rotorforge.pc.in ${PROJECT_BINARY_DIR}/rotorforge.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/rotorforge.pc DESTINATION ${ROTORFORGE_PC_DIR})

@@ -1,21 +1,23 @@
-# rotorforge_generate_controller(<target> SPEC <file> | DESIGN <file>
-#                                [NAMESPACE <ns>] [SCALAR float|double] [HEADER <name>])
+# rotorforge_generate_controller(<name> DESIGN <file> | SPEC <file>
+#                                [NAMESPACE <ns>] [SCALAR float|double] [HEADER <file name>])
 #
-# Generates a controller header at build time with `rotorforge generate` and makes <target>
+# Generates a controller header at build time with `rotorforge generate` and makes <name>
 # an INTERFACE library whose include directory holds it:
 #
-#   rotorforge_generate_controller(my_ctrl SPEC ${CMAKE_CURRENT_SOURCE_DIR}/quad.yaml
-#                                  NAMESPACE my_ctrl SCALAR float)
-#   target_link_libraries(app PRIVATE my_ctrl)      # then: #include "my_ctrl.hpp"
+#   rotorforge_generate_controller(quad DESIGN ${CMAKE_CURRENT_SOURCE_DIR}/design.json SCALAR float)
+#   target_link_libraries(firmware PRIVATE quad)      # then: #include "quad.hpp", quad::Controller
 #
-# The header is regenerated whenever the spec or design file, or the rotorforge tool,
-# changes. Code that links <target> is compiled with -ffp-contract=off (GCC, Clang). HEADER is the header's file name (default <target>.hpp); NAMESPACE and SCALAR
-# override the spec's codegen block when given. With SPEC, the folder also receives the
-# design.json the header was rendered from. Sets <target>_HEADER (the header's full path)
-# and <target>_DESIGN (design.json, SPEC only) in the caller's scope.
+# DESIGN ships a saved design (the design.json of `rotorforge design`: tuned gains, observer);
+# SPEC renders a spec's own, untuned gains. The C++ namespace is NAMESPACE, by default <name>
+# (so <name> must then be a C++ identifier); the header is HEADER, by default <name>.hpp;
+# SCALAR overrides the design's scalar. The header is regenerated whenever its input or the
+# rotorforge tool changes. Code that links <name> is compiled with -ffp-contract=off (GCC,
+# Clang). Sets <name>_HEADER (the header's full path) and, with SPEC, <name>_DESIGN (the
+# design.json the header was rendered from, written beside it) in the caller's scope.
 #
 # Inside the rotorforge build the tool is the `rotorforge` target; in a project that found
-# an installed rotorforge with find_package(rotorforge) it is rotorforge::rotorforge.
+# an installed rotorforge with find_package(rotorforge) it is rotorforge::rotorforge. The
+# consumer needs no JSON or YAML library: generation happens in the tool.
 function(rotorforge_generate_controller target)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "SPEC;DESIGN;NAMESPACE;SCALAR;HEADER" "")
   if(ARG_UNPARSED_ARGUMENTS)
@@ -45,6 +47,9 @@ function(rotorforge_generate_controller target)
   if(NOT ARG_HEADER)
     set(ARG_HEADER ${target}.hpp)
   endif()
+  if(NOT ARG_NAMESPACE)
+    set(ARG_NAMESPACE ${target})
+  endif()
 
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/rotorforge_generated/${target})
   set(header ${out_dir}/${ARG_HEADER})
@@ -52,10 +57,7 @@ function(rotorforge_generate_controller target)
   if(ARG_SPEC)
     list(APPEND outputs ${out_dir}/design.json)
   endif()
-  set(options --header ${ARG_HEADER})
-  if(ARG_NAMESPACE)
-    list(APPEND options --namespace ${ARG_NAMESPACE})
-  endif()
+  set(options --header ${ARG_HEADER} --namespace ${ARG_NAMESPACE})
   if(ARG_SCALAR)
     list(APPEND options --scalar ${ARG_SCALAR})
   endif()

@@ -79,6 +79,8 @@ Json vehicle_json(const VehicleParams<double>& v) {
     rotors.push_back(r);
   }
   j["rotors"] = rotors;
+  j["motor_time_constant"] = v.motor_time_constant;
+  j["thrust_curve"] = v.thrust_curve;
   return j;
 }
 
@@ -86,7 +88,7 @@ VehicleParams<double> read_vehicle(const JsonFields& in, const Json& root) {
   const std::string P = "vehicle";
   const Json& j = in.object(root, P, "");
   in.only(j, {"mass", "arm_length", "thrust_coefficient", "drag_torque_coefficient", "inertia", "rotor_inertia",
-              "rotational_drag", "translational_drag", "gravity", "rotors"},
+              "rotational_drag", "translational_drag", "gravity", "rotors", "motor_time_constant", "thrust_curve"},
           P);
   VehicleParams<double> v{};
   v.mass = bounded_number(in, j, "mass", P, "vehicle.mass");
@@ -115,6 +117,10 @@ VehicleParams<double> read_vehicle(const JsonFields& in, const Json& root) {
   }
   if (!rotor_effectiveness(v).valid)
     in.fail("vehicle.rotors", "this rotor layout cannot make every roll, pitch, yaw and thrust input");
+  // Motors: absent from designs written before the motor model (no lag, linear curve).
+  if (j.contains("motor_time_constant"))
+    v.motor_time_constant = bounded_number(in, j, "motor_time_constant", P, "vehicle.motor_time_constant");
+  if (j.contains("thrust_curve")) v.thrust_curve = bounded_number(in, j, "thrust_curve", P, "vehicle.thrust_curve");
   return v;
 }
 

@@ -80,6 +80,8 @@ Json vehicle_group(const VehicleParams<double>& v, ScalarType t) {
     lines.push_back(line("vehicle.rotor_thrust_coefficient" + r, scalar_literal(v.rotor_thrust_coefficient[i], t), name + " kappa [N s^2/rad^2]"));
     lines.push_back(line("vehicle.rotor_drag_torque_coefficient" + r, scalar_literal(v.rotor_drag_torque_coefficient[i], t), name + " tau [N m s^2/rad^2]"));
   }
+  scalar("motor_time_constant", v.motor_time_constant);
+  scalar("thrust_curve", v.thrust_curve);
   return group("Vehicle the controller is designed for (runtime/vehicle.hpp, Table 1)", lines);
 }
 
@@ -161,6 +163,22 @@ Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& r
     bits.push_back(Json{{"name", b.name}, {"value", b.value}, {"doc", doc}});
   }
   j["status_bits"] = bits;
+
+  Json rotors = Json::array();
+  for (int i = 0; i < 4; ++i)
+    rotors.push_back(Json{{"number", std::to_string(i + 1)},
+                          {"x", doc_number(d.vehicle.rotor_position[i][0])},
+                          {"y", doc_number(d.vehicle.rotor_position[i][1])},
+                          {"spin", d.vehicle.rotor_spin[i] > 0 ? "counter-clockwise" : "clockwise"}});
+  j["rotors"] = rotors;
+  j["thrust_curve_text"] = doc_number(d.vehicle.thrust_curve);
+  if (d.max_rotor_speed > 0) {
+    double max_thrust[4];
+    for (int i = 0; i < 4; ++i) max_thrust[i] = d.vehicle.rotor_thrust_coefficient[i] * d.max_rotor_speed * d.max_rotor_speed;
+    j["max_thrust_text"] = doc_list(max_thrust, 4);
+  } else {
+    j["max_thrust_text"] = "none (no limit)";
+  }
 
   Json gains = Json::array();
   Json groups = Json::array();

@@ -20,7 +20,8 @@
 //      standard backstepping law
 //   5. optional b/(s+b) filter on U1..U3 (Section V, Fig. 5(b))
 //   6. U4 minus the thrust-fault estimate, then the mixer: the prioritised allocation of
-//      allocation.hpp within the rotor limits -> Omega_i^2.
+//      allocation.hpp within the rotor limits -> Omega_i^2. motor_outputs() turns them into
+//      rotor speeds, thrusts and normalised motor commands (motor_outputs.hpp).
 // The gyroscopic speed varpi in the drift terms comes from the previous command's applied
 // rotor speeds (ERRATA item 1); it is 0 after reset().
 //
@@ -41,8 +42,10 @@
 #include "runtime/command_filter.hpp"
 #include "runtime/control_filter.hpp"
 #include "runtime/desired_attitude.hpp"
+#include "runtime/euler_kinematics.hpp"
 #include "runtime/gains.hpp"
 #include "runtime/mixer.hpp"
+#include "runtime/motor_outputs.hpp"
 #include "runtime/position_backstepping.hpp"
 #include "runtime/reference_bounds.hpp"
 #include "runtime/reference_ramp.hpp"
@@ -113,6 +116,7 @@ class Controller {
     yaw_governor_.configure(config.acceleration_limit[2], config.yaw_governor_frequency, config.sample_period);
     control_filter_.configure(g.control_filter_bandwidth, config.sample_period);
     singular_limit_ = T(1.5707963267948966) - kSingularAttitudeMargin;
+    motor_.configure(config.vehicle, config.max_rotor_speed);
 
     // The safe command: zero torque, hover thrust U4 = g.
     safe_ = Command<T>{{T(0), T(0), T(0), model_.gravity}, {T(0), T(0), T(0), T(0)},
@@ -193,6 +197,34 @@ class Controller {
     return cmd;
   }
 
+  // The same step from an estimator's state: x_b is x of eq. (8) with the gyro's body rates
+  // in place of the Euler-angle rates, [phi, p, theta, q, psi, r, x, dx, y, dy, z, dz]. The
+  // rates are converted by the exact inverse of (2b) (euler_kinematics.hpp), then update()
+  // runs. Within kSingularAttitudeMargin of theta = +-pi/2 the conversion is singular: the
+  // command is the safe hover command (as for a non-finite input, the filters restart) with
+  // kStatusSingularAttitude instead of kStatusNonFiniteInput.
+  Command<T> update_body_rates(const T (&x_b)[12], const Reference<T>& r) noexcept {
+    if (std::fabs(x_b[kTheta]) > singular_limit_) {
+      Command<T> c = fail_safe();
+      c.status = (c.status & ~static_cast<std::uint32_t>(kStatusNonFiniteInput)) | kStatusSingularAttitude;
+      return c;
+    }
+    T x[12];
+    for (int i = 0; i < 12; ++i) x[i] = x_b[i];
+    const T pqr[3] = {x_b[kDPhi], x_b[kDTheta], x_b[kDPsi]};
+    T rates[3];
+    euler_rates_from_body_rates(x_b[kPhi], x_b[kTheta], pqr, rates);
+    x[kDPhi] = rates[0];
+    x[kDTheta] = rates[1];
+    x[kDPsi] = rates[2];
+    return update(x, r);
+  }
+
+  // Rotor speeds [rad/s], thrusts [N] and normalised motor commands in [0, 1] (through the
+  // vehicle's thrust curve) of a command's rotor_speed_squared (motor_outputs.hpp).
+  MotorOutputs<T> motor_outputs(const Command<T>& c) const noexcept { return motor_.outputs(c.rotor_speed_squared); }
+  const MotorModel<T>& motor_model() const noexcept { return motor_; }
+
   const ControllerDiagnostics<T>& diagnostics() const noexcept { return diagnostics_; }
   // s_i of the last update (12), (17); i = 0, 1, 2 for roll, pitch, yaw.
   T sliding_surface(int i) const noexcept { return diagnostics_.attitude.surface[i]; }
@@ -251,6 +283,7 @@ class Controller {
   ControllerConfig<T> config_;
   ModelCoefficients<T> model_;
   Mixer<T> mixer_;
+  MotorModel<T> motor_;
   PositionBackstepping<T> position_;
   ReferenceRamp<T> ramp_;
   YawGovernor<T> yaw_governor_;

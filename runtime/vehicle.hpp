@@ -24,6 +24,12 @@ struct VehicleParams {
   T rotor_spin[4];
   T rotor_thrust_coefficient[4];       // kappa_i [N s^2/rad^2]
   T rotor_drag_torque_coefficient[4];  // tau_i [N m s^2/rad^2]
+  // Motors (motor_outputs.hpp): the first-order lag of a rotor's speed behind its command
+  // [s] (0: none; the simulated plant's, the controller does not use it), and the thrust
+  // curve factor a of thrust = max_thrust ((1 - a) c + a c^2) for the normalised command
+  // c in [0, 1] (PX4's THR_MDL_FAC; 0: thrust linear in the command).
+  T motor_time_constant;
+  T thrust_curve;
 };
 
 // The two standard layouts. kPlus is the paper's (10): rotor 1 at +x, 2 at -y, 3 at -x, 4 at
@@ -86,7 +92,9 @@ constexpr VehicleParams<T> paper_vehicle() noexcept {
                                      {},
                                      {},
                                      {},
-                                     {}},
+                                     {},
+                                     T(0),
+                                     T(0)},
                     Frame::kPlus);
 }
 

@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "design/model/motor_lag.hpp"
 #include "design/model/plant.hpp"
 #include "design/sim/metrics.hpp"
 #include "design/sim/scenario.hpp"
@@ -40,6 +41,10 @@ struct SimulationOptions {
   double max_rotor_speed = std::numeric_limits<double>::infinity();
   double min_rotor_speed = 0.0;
   double transient = 2.0;  // [s]: saturation after this counts in saturation_fraction_after_transient
+  // The rotors' first-order lag T_m [s] (design/model/motor_lag.hpp), with clipped actuators
+  // only; 0: the rotors turn at once at what they are given. The rotors start at the first
+  // command's speeds (a vehicle that was already flying).
+  double motor_time_constant = 0.0;
 };
 
 struct SimulationResult {
@@ -92,6 +97,9 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
   double requested[4] = {0, 0, 0, 0};
   const double control_dt = per_control * opt.step;
   const Mixer<double> nominal_mixer(nominal, std::numeric_limits<double>::infinity());
+  model::MotorLag lag(opt.ideal_actuators ? 0.0 : opt.motor_time_constant, opt.step);
+  model::PlantInput lagged;  // what the rotors give over this step (the command, lagged)
+  double turning[4] = {0, 0, 0, 0};  // Omega_i^2 the rotors turn at, for the trace
 
   for (long k = 0;; ++k) {
     const double t = k * opt.step;
@@ -112,6 +120,7 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
           if (!(in.rotor_speed_squared[i] == in.rotor_speed_squared[i])) in.rotor_speed_squared[i] = w_min;
         }
       }
+      if (k == 0) lag.reset(in.rotor_speed_squared);
       acc.on_control_step(t, control_dt, x, ref, cmd);
       if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
     }
@@ -125,7 +134,12 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
       row[n++] = ref.yaw;
       for (double u : cmd.u) row[n++] = u;
       for (double w : requested) row[n++] = w;
-      for (double w : in.rotor_speed_squared) row[n++] = w;
+      if (lag.active()) {
+        for (int i = 0; i < 4; ++i) turning[i] = lag.speed()[i] * lag.speed()[i];
+      } else {
+        for (int i = 0; i < 4; ++i) turning[i] = in.rotor_speed_squared[i];
+      }
+      for (double w : turning) row[n++] = w;
       if constexpr (kFault) {
         row[n++] = f;
         row[n++] = ctrl.fault_estimate();
@@ -135,7 +149,13 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     if (k >= steps) break;
     noise.sample(t, in.acceleration_disturbance);
     in.thrust_fault = f;
-    rk4_step(plant, in, opt.step, x);
+    if (lag.active()) {
+      lagged = in;
+      lag.step(in.rotor_speed_squared, lagged.rotor_speed_squared);
+      rk4_step(plant, lagged, opt.step, x);
+    } else {
+      rk4_step(plant, in, opt.step, x);
+    }
     // Divergence is detected at the step it happens, with the time and the state.
     if (std::string why = divergence_reason(x, ref, opt.divergence_bound); !why.empty()) {
       Divergence& d = res.metrics.divergence;

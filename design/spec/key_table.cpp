@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "design/common/did_you_mean.hpp"
+#include "design/spec/vehicle_presets.hpp"
 #include "runtime/gains.hpp"
 
 namespace rotorforge::spec {
@@ -106,23 +107,39 @@ std::vector<KeyInfo> make_table() {
   const ControllerGains<double> g0 = default_gains<double>();
   std::vector<KeyInfo> t;
   // vehicle: Table 1 case 1, and ERRATA's defaults for the values the paper leaves out.
-  t.push_back(block("vehicle", "The nominal vehicle the controller is designed for (Table 1, case 1)"));
-  t.push_back(num("vehicle.mass", "2.0", 0, 1e4, true, "kg", "m"));
-  t.push_back(num("vehicle.arm_length", "0.2", 0, 100, true, "m", "l, rotor to centre of mass"));
-  t.push_back(num("vehicle.thrust_coefficient", "2.98e-6", 0, 1, true, "N s^2/rad^2", "kappa, lift per squared rotor speed"));
-  t.push_back(num("vehicle.drag_torque_coefficient", "1.14e-7", 0, 1, true, "N m s^2/rad^2", "tau, yaw torque per squared rotor speed"));
-  t.push_back(list("vehicle.inertia", "[1.25, 1.25, 2.5]", 3, 0, 1e4, true, "kg m^2", "Jx, Jy, Jz"));
-  t.push_back(num("vehicle.rotor_inertia", "3.357e-5", 0, 1e2, false, "kg m^2", "J_r of one rotor (ERRATA default)"));
-  t.push_back(list("vehicle.rotational_drag", "[0.012, 0.012, 0.012]", 3, 0, 1e3, false, "N m s/rad", "d_phi, d_theta, d_psi"));
-  t.push_back(list("vehicle.translational_drag", "[0.01, 0.01, 0.01]", 3, 0, 1e3, false, "N s/m", "d_x, d_y, d_z (ERRATA default)"));
+  t.push_back(block("vehicle", "The nominal vehicle the controller is designed for: every key marked required, or a "
+                               "preset and overrides (docs/vehicles.md)"));
+  t.push_back(str("vehicle.preset", "", vehicle_preset_names(),
+                  "Start from a named vehicle (docs/vehicles.md, values with their sources); keys given beside it "
+                  "override the preset's"));
+  t.push_back(num("vehicle.mass", "", 0, 1e4, true, "kg", "m"));
+  t.push_back(num("vehicle.arm_length", "", 0, 100, true, "m", "l, rotor to centre of mass"));
+  t.push_back(num("vehicle.thrust_coefficient", "", 0, 1, true, "N s^2/rad^2", "kappa, lift per squared rotor speed"));
+  t.push_back(num("vehicle.drag_torque_coefficient", "", 0, 1, true, "N m s^2/rad^2", "tau, yaw torque per squared rotor speed"));
+  t.push_back(list("vehicle.inertia", "", 3, 0, 1e4, true, "kg m^2", "Jx, Jy, Jz"));
+  t.push_back(num("vehicle.rotor_inertia", "", 0, 1e2, false, "kg m^2", "J_r of one rotor"));
+  t.push_back(list("vehicle.rotational_drag", "", 3, 0, 1e3, false, "N m s/rad", "d_phi, d_theta, d_psi"));
+  t.push_back(list("vehicle.translational_drag", "", 3, 0, 1e3, false, "N s/m", "d_x, d_y, d_z"));
   t.push_back(num("vehicle.gravity", "9.81", 0, 100, true, "m/s^2", "g"));
-  t.push_back(num("vehicle.max_rotor_speed", "0", 0, 1e6, false, "rad/s",
+  t.push_back(num("vehicle.max_rotor_speed", "", 0, 1e6, false, "rad/s",
                   "Omega_max, the rotors' speed limit (0: none, as the paper's model)"));
   t.push_back(num("vehicle.min_rotor_speed", "0", 0, 1e6, false, "rad/s", "Omega_min, the slowest a running rotor turns"));
-  t.push_back(str("vehicle.frame", "plus", "plus|x",
+  t.push_back(str("vehicle.frame", "", "plus|x",
                   "Rotor layout from arm_length: plus (the paper's (10): rotor 1 at +x, 2 at -y, 3 at -x, 4 at +y) or "
                   "x (turned 45 deg clockwise seen from above: 1 front-right, 2 rear-right, 3 rear-left, 4 front-left); "
                   "rotors 1 and 3 spin counter-clockwise seen from above"));
+  t.push_back(num("vehicle.motor_time_constant", "0", 0, 10, false, "s",
+                  "First-order lag of each rotor's speed behind its command (0: none); the plant flies it when "
+                  "plant.motor_lag is on"));
+  t.push_back(num("vehicle.thrust_curve", "0", 0, 1, false, "-",
+                  "Thrust curve factor a: thrust = max_thrust ((1 - a) c + a c^2) for the normalised motor command c "
+                  "in [0, 1], max_thrust = kappa Omega_max^2 (PX4's THR_MDL_FAC; 0: thrust linear in c)"));
+  for (KeyInfo& k : t) {
+    const std::string prefix = "vehicle.";
+    if (k.path.rfind(prefix, 0) != 0) continue;
+    for (const std::string& r : required_vehicle_keys())
+      if (k.path == prefix + r) k.required = true;
+  }
   t.push_back(block("vehicle.rotors", "Four rotors given one by one (instead of frame), rotor 1 first", T::kList));
   t.push_back(list("vehicle.rotors[].position", "", 2, -100, 100, false, "m", "[x, y] in the body frame (x forward, y left)"));
   t.push_back(str("vehicle.rotors[].spin", "", "ccw|cw", "Spin seen from above: ccw (angular velocity along +z) or cw"));
@@ -135,6 +152,10 @@ std::vector<KeyInfo> make_table() {
                   "clipped: the rotors get the allocation's speeds, within [Omega_min, Omega_max], as a real vehicle; "
                   "ideal: the plant gets the rotor speeds the law asks for, even a negative Omega^2 (the paper's model, "
                   "to reproduce its figures)"));
+
+  t.push_back(str("plant.motor_lag", "auto", "auto|on|off",
+                  "Fly the rotors' first-order lag (vehicle.motor_time_constant) in design, tuning and verification: "
+                  "auto is on when the vehicle has a time constant and the actuators are clipped"));
 
   t.push_back(block("simulation", "Integration and metric settings"));
   t.push_back(num("simulation.duration", "20.0", 0, 1e5, true, "s", "Length of a run when the scenario does not set one"));
@@ -341,7 +362,9 @@ std::string suggest(const std::string& word, const std::vector<std::string>& can
 std::string reference_markdown() {
   std::string out =
       "# Spec reference\n\n"
-      "Every key `rotorforge` accepts in a spec (YAML). A missing key takes its default; an unknown\n"
+      "Every key `rotorforge` accepts in a spec (YAML). A missing key takes its default, except the\n"
+      "vehicle's physical keys marked required: a spec gives each of them or names a preset\n"
+      "(`vehicle: {preset: NAME}`, docs/vehicles.md) and overrides from it. An unknown\n"
       "key, a wrong type or a value outside its bounds is an error naming the key and its line\n"
       "(exit 2). This page is written by `rotorforge spec --reference` from the table the loader\n"
       "uses; a test checks that the two agree. The observer block's keys are in `docs/observer.md`.\n\n"
@@ -350,7 +373,8 @@ std::string reference_markdown() {
   for (const KeyInfo& k : key_table()) {
     char tune[64] = "";
     if (k.tunable) std::snprintf(tune, sizeof tune, "[%g, %g]", k.tune_min, k.tune_max);
-    out += "| `" + k.path + "` | " + type_name(k) + " | " + (k.default_yaml.empty() ? "" : "`" + k.default_yaml + "`") +
+    out += "| `" + k.path + "` | " + type_name(k) + " | " + (k.required ? std::string("required (or `vehicle.preset`)")
+                                                              : k.default_yaml.empty() ? "" : "`" + k.default_yaml + "`") +
            " | " + bounds_text(k) + " | " + k.unit + " | " + k.meaning + " | " + tune + " |\n";
   }
   return out;

@@ -26,6 +26,7 @@ struct KeyInfo {
   std::string path;          // "vehicle.mass", "scenarios[].name"
   KeyType type;
   std::string default_yaml;  // default as YAML text ("" = none / required in its block)
+  bool required = false;     // a physical vehicle key: given, or taken from vehicle.preset
   double min = -1e300;       // numeric bounds for every entry
   double max = 1e300;
   bool min_exclusive = false;

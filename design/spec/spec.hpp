@@ -75,6 +75,8 @@ struct Spec {
   VehicleParams<double> vehicle{};
   model::PlantModel plant = model::PlantModel::kDesign;
   bool ideal_actuators = false;  // plant.actuators: ideal | clipped
+  bool motor_lag = false;        // plant.motor_lag resolved: fly vehicle.motor_time_constant
+  std::string preset;            // vehicle.preset, "" when the spec gives every key
   SimulationSettings simulation;
   ControllerSettings controller;
   std::vector<sim::Scenario> scenarios;  // built-ins first, then the spec's (same name replaces)

@@ -11,6 +11,8 @@
 #include "design/spec/key_table.hpp"
 #include "design/spec/reference_loader.hpp"
 #include "design/spec/spec.hpp"
+#include "design/spec/vehicle_plausibility.hpp"
+#include "design/spec/vehicle_presets.hpp"
 #include "design/model/authority.hpp"
 #include "runtime/rotor_geometry.hpp"
 
@@ -260,6 +262,52 @@ void load_rotors(const Loader& L, const YAML::Node& root, VehicleParams<double>&
            "singular, or a rotor does not add thrust with the collective): check the positions and spins");
 }
 
+// No silent vehicle: the spec's vehicle block, completed from its preset (keys given beside
+// the preset win), must have every physical key (vehicle_presets.hpp). The block is
+// completed in place, so the typed reads below see the preset's values.
+struct CompletedVehicle {
+  std::string preset;                    // "" when none
+  std::vector<std::string> from_preset;  // keys the preset filled
+};
+
+CompletedVehicle complete_vehicle(const Loader& L, YAML::Node& root) {
+  CompletedVehicle out;
+  const std::string presets = vehicle_preset_names();
+  YAML::Node vehicle = root["vehicle"];
+  if (!vehicle || vehicle.IsNull())
+    L.fail(root, "vehicle",
+           "missing: a spec describes the vehicle it is designed for, either every physical key or a preset "
+           "(`vehicle: {preset: NAME}`, NAME one of " + presets + "; docs/vehicles.md)");
+  if (const YAML::Node p = vehicle["preset"]) {
+    out.preset = p.Scalar();
+    const VehiclePreset* preset = find_vehicle_preset(out.preset);  // the table checked the name
+    const YAML::Node values = YAML::Load(preset->yaml);
+    const bool own_rotors = static_cast<bool>(vehicle["rotors"]);
+    for (const auto& kv : values) {
+      const std::string key = kv.first.Scalar();
+      if (own_rotors && key == "frame") continue;  // the spec's rotors replace the preset's frame
+      if (!vehicle[key]) {
+        vehicle[key] = kv.second;
+        out.from_preset.push_back(key);
+      }
+    }
+  }
+  const bool own_rotors = static_cast<bool>(vehicle["rotors"]);
+  std::string missing;
+  for (const std::string& key : required_vehicle_keys()) {
+    if (own_rotors && (key == "frame" || key == "arm_length")) continue;
+    if (!vehicle[key] || vehicle[key].IsNull()) missing += (missing.empty() ? "" : ", ") + key;
+  }
+  if (!missing.empty()) {
+    const std::string first = missing.substr(0, missing.find(','));
+    L.fail(vehicle, "vehicle." + first,
+           "missing: the vehicle block needs every physical key (missing: " + missing +
+               "); give them, or start from a preset (`preset: NAME`, NAME one of " + presets +
+               ") and override; rotorforge never fills a vehicle with another vehicle's values");
+  }
+  return out;
+}
+
 }  // namespace
 
 ControllerConfig<double> Spec::controller_config(AttitudeLaw law, bool control_filter) const noexcept {
@@ -298,6 +346,8 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   Spec s;
   s.file = file;
   s.text = text;
+  const CompletedVehicle completed = complete_vehicle(L, root);
+  s.preset = completed.preset;
   VehicleParams<double>& v = s.vehicle;
   v.mass = L.number("vehicle.mass");
   v.arm_length = L.number("vehicle.arm_length");
@@ -311,6 +361,17 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   load_rotors(L, root, v);
   s.plant = L.text("plant.model") == "rigid_body" ? model::PlantModel::kRigidBody : model::PlantModel::kDesign;
   s.ideal_actuators = L.text("plant.actuators") == "ideal";
+  v.motor_time_constant = L.number("vehicle.motor_time_constant");
+  v.thrust_curve = L.number("vehicle.thrust_curve");
+  {
+    const std::string lag = L.text("plant.motor_lag");
+    const YAML::Node at = L.lookup(root, "plant.motor_lag");
+    if (lag == "on" && !(v.motor_time_constant > 0))
+      L.fail(at, "plant.motor_lag", "`on` needs vehicle.motor_time_constant > 0 (the rotors' lag in s)");
+    if (lag == "on" && s.ideal_actuators)
+      L.fail(at, "plant.motor_lag", "`on` needs plant.actuators: clipped (ideal actuators have no rotor speeds to lag)");
+    s.motor_lag = lag == "on" || (lag == "auto" && v.motor_time_constant > 0 && !s.ideal_actuators);
+  }
 
   SimulationSettings& sim = s.simulation;
   sim.duration = L.number("simulation.duration");
@@ -350,6 +411,9 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   c.integral_limit = L.number("controller.integral_limit");
   c.desired_angle_raw = L.text("controller.desired_angle") == "raw";
   c.tilt_from_measured_yaw = L.text("controller.tilt_yaw") == "measured";
+  // Read before the yaw governor, whose automatic limit is a share of the yaw authority.
+  c.max_rotor_speed = L.number("vehicle.max_rotor_speed");
+  c.min_rotor_speed = L.number("vehicle.min_rotor_speed");
   c.yaw_governor_acceleration = 0;
   if (L.flag("controller.yaw_governor.enabled")) {
     c.yaw_governor_acceleration = L.number("controller.yaw_governor.acceleration");
@@ -360,10 +424,16 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   }
   c.yaw_governor_frequency = L.number("controller.yaw_governor.frequency");
   c.reference_ramp = L.number("controller.reference_ramp");
-  c.max_rotor_speed = L.number("vehicle.max_rotor_speed");
-  c.min_rotor_speed = L.number("vehicle.min_rotor_speed");
   if (c.max_rotor_speed > 0 && !(c.min_rotor_speed < c.max_rotor_speed))
     L.fail(L.lookup(root, "vehicle.min_rotor_speed"), "vehicle.min_rotor_speed", "must be below vehicle.max_rotor_speed");
+  if (const std::optional<VehicleProblem> bad = vehicle_implausibility(v, c.max_rotor_speed)) {
+    // A value the preset filled has no line in this spec: point at the preset instead.
+    const std::string leaf = bad->key.substr(std::string("vehicle.").size());
+    bool preset_value = false;
+    for (const std::string& k : completed.from_preset) preset_value = preset_value || k == leaf;
+    YAML::Node at = preset_value ? L.lookup(root, "vehicle.preset") : L.lookup(root, bad->key);
+    L.fail(at, bad->key, bad->message + (preset_value ? " (value from vehicle.preset " + s.preset + ")" : ""));
+  }
   c.max_tilt = L.number("controller.max_tilt");
   c.min_vertical_acceleration = L.number("controller.min_vertical_acceleration");
   {

@@ -20,7 +20,8 @@ TEST(Mission, AWaypointCsvSpecDesignsVerifiesAndGenerates) {
   TempDir dir;
   fs::create_directories(dir.path() / "mission");
   dir.write("mission/wp.csv", "t,x,y,z,yaw\n0,0,0,0,0\n2,0,0,1,0\n4,1,0,1,0.2\n6,1,1,1,0\n");
-  const fs::path spec = dir.write("mission/spec.yaml", R"(simulation:
+  const fs::path spec = dir.write("mission/spec.yaml", R"(vehicle: {preset: paper, max_rotor_speed: 0}
+simulation:
   window: [1.0, 6.0]
 scenarios:
   - name: my-waypoints
@@ -67,7 +68,7 @@ codegen:
 TEST(Mission, ABadWaypointCsvIsAnInputErrorNamingTheCsvLineAndColumn) {
   TempDir dir;
   dir.write("wp.csv", "t,x,y,z,yaw\n0,0,0,0,0\n2,0,0,one,0\n");
-  const fs::path spec = dir.write("spec.yaml", "scenarios:\n  - name: m\n    reference: {type: waypoints, file: wp.csv}\n");
+  const fs::path spec = dir.write("spec.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: m\n    reference: {type: waypoints, file: wp.csv}\n");
   const testing::CliResult r = run_cli("-q design " + spec.string() + " -o " + dir.str() + "/out --no-tune");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find((dir.path() / "wp.csv").string() + ":3: z: expected a number, got `one`"), std::string::npos) << r.err;

@@ -19,7 +19,7 @@ class DesignReport : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     const fs::path spec = dir_->write("v.yaml",
-                                      "vehicle:\n  rotational_drag: [0.011, 0.012, 0.013]\n"
+                                      "vehicle:\n  preset: paper\n  max_rotor_speed: 0\n  rotational_drag: [0.011, 0.012, 0.013]\n"
                                       "  translational_drag: [0.021, 0.022, 0.023]\n");
     // --allow-unflyable: the key table's untuned gains do not fly every scenario on clipped
     // rotors; these tests read the report, which says so.

@@ -10,9 +10,11 @@ rotorforge_generate_controller(gen_paper_double SPEC ${paper_spec} NAMESPACE pap
                                HEADER paper_double.hpp)
 rotorforge_generate_controller(gen_paper_float SPEC ${paper_spec} NAMESPACE paper_float SCALAR float
                                HEADER paper_float.hpp)
-rotorforge_generate_controller(gen_alt SPEC ${CMAKE_CURRENT_SOURCE_DIR}/alt_gains.yaml HEADER alt_ctrl.hpp)
+rotorforge_generate_controller(gen_alt SPEC ${CMAKE_CURRENT_SOURCE_DIR}/alt_gains.yaml NAMESPACE alt_ctrl
+                               HEADER alt_ctrl.hpp)
 # The same design again, rendered from the design.json the first run wrote.
-rotorforge_generate_controller(gen_paper_redo DESIGN ${gen_paper_double_DESIGN} HEADER paper_double.hpp)
+rotorforge_generate_controller(gen_paper_redo DESIGN ${gen_paper_double_DESIGN} NAMESPACE paper_double
+                               HEADER paper_double.hpp)
 add_dependencies(gen_paper_redo_generate gen_paper_double_generate)
 
 add_executable(rotorforge_codegen_tests

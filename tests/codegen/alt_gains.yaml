@@ -19,4 +19,5 @@ codegen:
   namespace: alt_ctrl
   scalar: double
 vehicle:
+  preset: paper
   max_rotor_speed: 1924.0

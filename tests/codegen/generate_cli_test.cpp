@@ -39,7 +39,7 @@ TEST(GenerateCli, ANewNamespaceRenamesADefaultNamedHeaderButNotAChosenOne) {
   ASSERT_EQ(run_cli("-q generate " + (dir.path() / "a" / "design.json").string() + " -o " + dir.str() + "/b --namespace other").code, 0);
   EXPECT_TRUE(fs::exists(dir.path() / "b" / "other.hpp"));
   // A header the spec names keeps its name.
-  const fs::path spec = dir.write("named.yaml", "codegen:\n  namespace: n1\n  header: fixed.h\n");
+  const fs::path spec = dir.write("named.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\ncodegen:\n  namespace: n1\n  header: fixed.h\n");
   ASSERT_EQ(run_cli("-q generate " + spec.string() + " -o " + dir.str() + "/c --namespace n2").code, 0);
   EXPECT_TRUE(fs::exists(dir.path() / "c" / "fixed.h"));
 }
@@ -80,7 +80,7 @@ TEST(GenerateCli, BadNamespaceOrHeaderNamesExitTwoAndWriteNothing) {
     EXPECT_EQ(dir.listing(), before) << args;
   }
   // The same from a spec's codegen block.
-  const fs::path spec = dir.write("s.yaml", "codegen:\n  namespace: \"not-an-identifier\"\n");
+  const fs::path spec = dir.write("s.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\ncodegen:\n  namespace: \"not-an-identifier\"\n");
   const CliResult r = run_cli("generate " + spec.string() + " -o " + dir.str() + "/out");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("codegen.namespace"), std::string::npos) << r.err;

@@ -49,7 +49,7 @@ TEST(HeaderText, TheHeaderRenderedFromDesignJsonEqualsTheOneFromTheSpec) {
 
 TEST(HeaderText, CommentsDescribeTheDesignsValuesNotTheToolsDefaultsOrHistory) {
   // GIVEN a design whose vehicle values are the user's own
-  spec::Spec s = spec::load_spec_text("vehicle:\n  rotor_inertia: 4.0e-5\n  translational_drag: [0.2, 0.2, 0.3]\n", "user.yaml");
+  spec::Spec s = spec::load_spec_text("vehicle:\n  preset: paper\n  max_rotor_speed: 0\n  rotor_inertia: 4.0e-5\n  translational_drag: [0.2, 0.2, 0.3]\n", "user.yaml");
   const std::string h = render_header(design_from_spec_as_written(s), "user.yaml").text;
   // THEN no comment calls them the ERRATA's defaults
   EXPECT_EQ(h.find("ERRATA default"), std::string::npos);

@@ -61,7 +61,8 @@ TEST(Determinism, CompareIsByteIdenticalIncludingPlots) {
 }
 
 // A tuning run small enough for a unit test that still uses every stage (global, local, Ipopt).
-const char* kSmallTuning = R"(simulation:
+const char* kSmallTuning = R"(vehicle: {preset: paper, max_rotor_speed: 0}
+simulation:
   duration: 2.0
   window: [0.5, 2.0]
 scenarios:

@@ -29,7 +29,7 @@ OpenLoopRun open_loop(const TempDir& d, const std::string& csv, const std::strin
   const fs::path u = d.write("U.csv", csv);
   // Ideal actuators: the inputs reach the plant as given, so the plant's own divergence is
   // what is reported (clipped rotors could not deliver the extreme inputs below).
-  const fs::path spec = d.write("ideal.yaml", "plant: {actuators: ideal}\n");
+  const fs::path spec = d.write("ideal.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\nplant: {actuators: ideal}\n");
   OpenLoopRun r{run_cli("-q simulate " + spec.string() + " --scenario " + scenario + " --controller openloop --inputs " +
                         u.string() + " -o " + d.str() + "/out"),
         {}, {}};

@@ -10,4 +10,5 @@ codegen:
   namespace: hostile_double
   scalar: double
 vehicle:
+  preset: paper
   max_rotor_speed: 1900

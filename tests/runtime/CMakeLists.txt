@@ -12,7 +12,9 @@ add_executable(rotorforge_runtime_tests
   controller_allocation_test.cpp
   allocation_test.cpp
   robustness_terms_test.cpp
-  reference_bounds_test.cpp)
+  reference_bounds_test.cpp
+  body_rates_test.cpp
+  motor_outputs_test.cpp)
 target_link_libraries(rotorforge_runtime_tests PRIVATE rotorforge_runtime Eigen3::Eigen GTest::gtest_main)
 target_include_directories(rotorforge_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorforge_runtime_tests PRIVATE ${ROTORFORGE_WARNINGS})
@@ -24,7 +26,8 @@ gtest_discover_tests(rotorforge_runtime_tests)
 set(ROTORFORGE_RUNTIME_HEADERS
   types vehicle mixer switching command_filter control_filter desired_attitude
   attitude_smc attitude_backstepping position_backstepping gains reference_bounds controller
-  rotor_geometry allocation reference_ramp yaw_governor)
+  rotor_geometry allocation reference_ramp yaw_governor euler_kinematics
+  motor_outputs)
 set(standalone_sources)
 foreach(header ${ROTORFORGE_RUNTIME_HEADERS})
   foreach(SCALAR float double)

@@ -1,4 +1,4 @@
-add_executable(spec_tests spec_loader_test.cpp key_table_test.cpp reference_spec_test.cpp)
+add_executable(spec_tests spec_loader_test.cpp key_table_test.cpp reference_spec_test.cpp vehicle_spec_test.cpp)
 target_link_libraries(spec_tests PRIVATE rotorforge_spec GTest::gtest_main)
 target_compile_options(spec_tests PRIVATE ${ROTORFORGE_WARNINGS})
 target_compile_definitions(spec_tests PRIVATE ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,8 +21,11 @@ TEST(KeyTable, EveryDefaultIsValidForItsKey) {
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
     for (std::size_t i = 0; i < parts.size(); ++i) {
       yaml += indent + parts[i] + ":" + (i + 1 == parts.size() ? " " + k.default_yaml : "") + "\n";
+      // Every spec names its vehicle; the key's default goes beside the preset.
+      if (i == 0 && parts[0] == "vehicle") yaml += "  preset: paper\n";
       indent += "  ";
     }
+    if (parts[0] != "vehicle") yaml = "vehicle: {preset: paper}\n" + yaml;
     EXPECT_NO_THROW(load_spec_text(yaml, "default.yaml")) << k.path << "\n" << yaml;
   }
 }

@@ -35,7 +35,8 @@ InputError reference_load_error(const std::string& yaml, const std::string& file
 }
 
 TEST(ReferenceSpec, CircleAndFigureEightTakeTheirParameters) {
-  const Spec s = load_spec_text(R"(scenarios:
+  const Spec s = load_spec_text(R"(vehicle: {preset: paper, max_rotor_speed: 0}
+scenarios:
   - name: c
     reference: {type: circle, radius: 2, period: 8, height: 3, point: [1, 1, 0]}
   - name: f
@@ -53,7 +54,8 @@ TEST(ReferenceSpec, CircleAndFigureEightTakeTheirParameters) {
 TEST(ReferenceSpec, WaypointFileIsRelativeToTheSpec) {
   Folder f;
   f.write("missions/wp.csv", "t,x,y,z,yaw\n0,0,0,0,0\n3,1,0,1,0\n6,1,1,1,0.5\n");
-  const fs::path spec = f.write("missions/spec.yaml", R"(scenarios:
+  const fs::path spec = f.write("missions/spec.yaml", R"(vehicle: {preset: paper, max_rotor_speed: 0}
+scenarios:
   - name: mine
     duration: 8
     reference: {type: waypoints, file: wp.csv}
@@ -68,7 +70,8 @@ TEST(ReferenceSpec, WaypointFileIsRelativeToTheSpec) {
 }
 
 TEST(ReferenceSpec, PointsInTheSpecWithTimesOrWithASpeedLimit) {
-  const Spec s = load_spec_text(R"(scenarios:
+  const Spec s = load_spec_text(R"(vehicle: {preset: paper, max_rotor_speed: 0}
+scenarios:
   - name: timed
     reference:
       type: waypoints
@@ -94,7 +97,7 @@ TEST(ReferenceSpec, SamplesFromACsv) {
   std::string csv = "t,x,y,z\n";
   for (int i = 0; i <= 50; ++i) csv += std::to_string(0.1 * i) + "," + std::to_string(0.1 * i) + ",0,1\n";
   f.write("s.csv", csv);
-  const fs::path spec = f.write("spec.yaml", "scenarios:\n  - name: rec\n    reference: {type: samples, file: s.csv}\n");
+  const fs::path spec = f.write("spec.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: rec\n    reference: {type: samples, file: s.csv}\n");
   const Spec s = load_spec(spec.string());
   const Reference<double> r = sim::evaluate(sim::find_scenario(s.scenarios, "rec")->reference, 2.05);
   EXPECT_NEAR(r.position[0], 2.05, 1e-9);
@@ -102,33 +105,33 @@ TEST(ReferenceSpec, SamplesFromACsv) {
 }
 
 TEST(ReferenceSpec, ErrorsNameTheFileLineAndKey) {
-  InputError e = reference_load_error("scenarios:\n  - name: a\n    reference: {type: waypoints}\n");
+  InputError e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference: {type: waypoints}\n");
   EXPECT_EQ(e.field(), "scenarios[].reference.file");
-  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.line(), 4);
 
-  e = reference_load_error("scenarios:\n  - name: a\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [1, 1, 1, 1]]\n");
+  e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [1, 1, 1, 1]]\n");
   EXPECT_EQ(e.field(), "scenarios[].reference.points");
-  EXPECT_EQ(e.line(), 5);
+  EXPECT_EQ(e.line(), 6);
   EXPECT_NE(std::string(e.what()).find("(5 numbers), got 4"), std::string::npos) << e.what();
 
-  e = reference_load_error("scenarios:\n  - name: a\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [0, 1, 1, 1, 0]]\n");
+  e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [0, 1, 1, 1, 0]]\n");
   EXPECT_NE(std::string(e.what()).find("increase strictly"), std::string::npos) << e.what();
 
-  e = reference_load_error("scenarios:\n  - name: a\n    reference:\n      type: hover\n      radius: 2\n      speed: 1\n");
+  e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference:\n      type: hover\n      radius: 2\n      speed: 1\n");
   EXPECT_EQ(e.field(), "scenarios[].reference.speed");
-  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.line(), 7);
   EXPECT_NE(std::string(e.what()).find("does not apply to reference type `hover`"), std::string::npos) << e.what();
 
-  e = reference_load_error("scenarios:\n  - name: a\n    reference: {type: waypoints, file: w.csv, points: [[0, 0, 0, 0, 0]]}\n");
+  e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference: {type: waypoints, file: w.csv, points: [[0, 0, 0, 0, 0]]}\n");
   EXPECT_NE(std::string(e.what()).find("either `file` or `points`"), std::string::npos) << e.what();
 
-  e = reference_load_error("scenarios:\n  - name: a\n    reference: {type: waypoint}\n");
+  e = reference_load_error("vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference: {type: waypoint}\n");
   EXPECT_NE(std::string(e.what()).find("did you mean `waypoints`"), std::string::npos) << e.what();
 
   // An error inside the CSV names the CSV, its line and column.
   Folder f;
   f.write("wp.csv", "t,x,y,z,yaw\n0,0,0,0,0\n2,1,x,1,0\n");
-  const fs::path spec = f.write("spec.yaml", "scenarios:\n  - name: a\n    reference: {type: waypoints, file: wp.csv}\n");
+  const fs::path spec = f.write("spec.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference: {type: waypoints, file: wp.csv}\n");
   try {
     load_spec(spec.string());
     ADD_FAILURE() << "accepted";
@@ -138,7 +141,7 @@ TEST(ReferenceSpec, ErrorsNameTheFileLineAndKey) {
     EXPECT_EQ(err.field(), "y");
   }
   // A missing file names the path the spec's folder gives it.
-  const fs::path spec2 = f.write("spec2.yaml", "scenarios:\n  - name: a\n    reference: {type: waypoints, file: none.csv}\n");
+  const fs::path spec2 = f.write("spec2.yaml", "vehicle: {preset: paper, max_rotor_speed: 0}\nscenarios:\n  - name: a\n    reference: {type: waypoints, file: none.csv}\n");
   try {
     load_spec(spec2.string());
     ADD_FAILURE() << "accepted";
@@ -155,7 +158,7 @@ TEST(ReferenceSpec, BuiltInMissionsAreScenariosOfEverySpecButNotTunedByDefault) 
     for (const std::string& t : s.tuning.scenarios) EXPECT_NE(t, m);
   }
   // A mission may be tuned for.
-  const Spec t = load_spec_text("tuning: {scenarios: [figure8, paper-I]}\n", "t.yaml");
+  const Spec t = load_spec_text("vehicle: {preset: paper, max_rotor_speed: 0}\ntuning: {scenarios: [figure8, paper-I]}\n", "t.yaml");
   EXPECT_EQ(t.tuning.scenarios.front(), "figure8");
 }
 

@@ -21,8 +21,14 @@ InputError load_error(const std::string& yaml) {
   return InputError("", 0, "", "");
 }
 
-TEST(SpecLoader, EmptySpecTakesTheTableDefaults) {
-  const Spec s = load_spec_text("", "empty.yaml");
+TEST(SpecLoader, EmptySpecIsAnErrorNamingTheVehicle) {
+  const InputError e = load_error("");
+  EXPECT_EQ(e.field(), "vehicle") << e.what();
+  EXPECT_NE(std::string(e.what()).find("preset"), std::string::npos) << e.what();
+}
+
+TEST(SpecLoader, APresetAloneTakesTheTableDefaultsForTheRest) {
+  const Spec s = load_spec_text("vehicle: {preset: paper}\n", "preset.yaml");
   EXPECT_DOUBLE_EQ(s.vehicle.mass, 2.0);
   EXPECT_DOUBLE_EQ(s.vehicle.inertia[2], 2.5);
   EXPECT_DOUBLE_EQ(s.vehicle.rotor_inertia, 3.357e-5);
@@ -46,6 +52,7 @@ TEST(SpecLoader, BuiltinSpecIsTheShippedExampleFile) {
 TEST(SpecLoader, ReadsValuesAndScenarios) {
   const Spec s = load_spec_text(R"(
 vehicle:
+  preset: paper
   mass: 1.5
 plant:
   model: rigid_body
@@ -102,20 +109,20 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"vehicle:\n  inertia: [1, 0, 1]\n", 2, "vehicle.inertia", "must be positive"},
         BadCase{"vehicle:\n  inertia: [1, 1]\n", 2, "vehicle.inertia", "expected 3 numbers"},
         BadCase{"vehicle:\n  mass: heavy\n", 2, "vehicle.mass", "expected a number"},
-        BadCase{"simulation:\n  step: 0\n", 2, "simulation.step", "must be positive"},
-        BadCase{"simulation:\n  duration: .inf\n", 2, "simulation.duration", "finite"},
+        BadCase{"vehicle: {preset: paper}\nsimulation:\n  step: 0\n", 3, "simulation.step", "must be positive"},
+        BadCase{"vehicle: {preset: paper}\nsimulation:\n  duration: .inf\n", 3, "simulation.duration", "finite"},
         BadCase{"vehicle:\n  mas: 2\n", 2, "vehicle.mas", "did you mean `mass`"},
-        BadCase{"vehicel:\n  mass: 2\n", 1, "vehicel", "did you mean `vehicle`"},
-        BadCase{"plant:\n  model: rigid\n", 2, "plant.model", "not one of"},
-        BadCase{"controller:\n  switching: sgn\n", 2, "controller.switching", "did you mean `sign`"},
+        BadCase{"vehicle: {preset: paper}\nvehicel:\n  mass: 2\n", 2, "vehicel", "did you mean `vehicle`"},
+        BadCase{"vehicle: {preset: paper}\nplant:\n  model: rigid\n", 3, "plant.model", "not one of"},
+        BadCase{"vehicle: {preset: paper}\ncontroller:\n  switching: sgn\n", 3, "controller.switching", "did you mean `sign`"},
         BadCase{"vehicle: [1, 2]\n", 1, "vehicle", "expected a block"},
         BadCase{"vehicle:\n  mass: [2\n", 3, "(syntax)", "malformed YAML"},
-        BadCase{"controller:\n  sample_period: 0.0015\n", 2, "controller.sample_period", "multiple"},
-        BadCase{"tuning:\n  budget: 0\n", 2, "tuning.budget", "outside"},
-        BadCase{"tuning:\n  bounds:\n    c: [5, 1]\n", 3, "tuning.bounds.c", "inverted"},
-        BadCase{"tuning:\n  scenarios: [paper-IV]\n", 2, "tuning.scenarios", "no scenario"},
-        BadCase{"scenarios:\n  - duration: 3\n", 2, "scenarios[].name", "needs a `name`"},
-        BadCase{"scenarios:\n  - name: a\n    base: nope\n", 3, "scenarios[].base", "no built-in"}));
+        BadCase{"vehicle: {preset: paper}\ncontroller:\n  sample_period: 0.0015\n", 3, "controller.sample_period", "multiple"},
+        BadCase{"vehicle: {preset: paper}\ntuning:\n  budget: 0\n", 3, "tuning.budget", "outside"},
+        BadCase{"vehicle: {preset: paper}\ntuning:\n  bounds:\n    c: [5, 1]\n", 4, "tuning.bounds.c", "inverted"},
+        BadCase{"vehicle: {preset: paper}\ntuning:\n  scenarios: [paper-IV]\n", 3, "tuning.scenarios", "no scenario"},
+        BadCase{"vehicle: {preset: paper}\nscenarios:\n  - duration: 3\n", 3, "scenarios[].name", "needs a `name`"},
+        BadCase{"vehicle: {preset: paper}\nscenarios:\n  - name: a\n    base: nope\n", 4, "scenarios[].base", "no built-in"}));
 
 TEST(SpecLoader, UnreadableFileIsAnInputError) {
   try {

@@ -16,7 +16,10 @@
 namespace rotorforge::testing {
 
 inline std::string short_spec_yaml(const std::string& tuning_overrides = "") {
-  YAML::Node root = YAML::Load(R"(plant:
+  YAML::Node root = YAML::Load(R"(vehicle:
+  preset: paper
+  max_rotor_speed: 0
+plant:
   actuators: ideal
 simulation:
   duration: 3.0
