@@ -61,7 +61,10 @@ void vehicle_section(std::ostringstream& o, const spec::Spec& s) {
     << ". Plant actuators in every table below: "
     << (s.ideal_actuators ? "**ideal** (any Omega^2, negative too, as in the paper)"
                           : "**clipped** (the prioritised allocation's rotor speeds, within the limits)")
-    << "; controller sample period " << num(s.controller.sample_period) << " s.\n\n";
+    << "; motor lag: "
+    << (s.motor_lag ? "**on**, first-order with T_m = " + num(v.motor_time_constant) + " s" : std::string("off"))
+    << "; controller sample period " << num(s.controller.sample_period) << " s."
+    << (s.preset.empty() ? std::string() : " Vehicle preset `" + s.preset + "` (docs/vehicles.md).") << "\n\n";
 }
 
 void observer_section(std::ostringstream& o, const observer::ObserverDesign& d) {

@@ -12,7 +12,10 @@ StartGains start_gains(const spec::Spec& spec) {
   const model::Authority a = model::authority(spec.vehicle, spec.controller.max_rotor_speed, spec.controller.min_rotor_speed);
   StartGains s;
   s.gains = spec.controller.gains;
-  const double cap = 0.05 / spec.controller.sample_period;
+  double cap = 0.05 / spec.controller.sample_period;
+  // A lagging motor (plant.motor_lag) is a pole at 1/T_m inside the attitude loop: keep the
+  // loop's poles at half of it, where the lag costs 27 degrees of phase.
+  if (spec.motor_lag && spec.vehicle.motor_time_constant > 0) cap = std::min(cap, 0.5 / spec.vehicle.motor_time_constant);
   for (int i = 0; i < 3; ++i) {
     const double A = std::isfinite(a.torque[i]) && a.torque[i] > 0 ? a.torque[i] : 100.0;
     const double w = std::min(std::sqrt(A / kLinearError), cap);

@@ -6,7 +6,8 @@
 //   omega_i = min( sqrt(A_i / e_lin), 0.05 / h )
 // the bandwidth at which an attitude error of e_lin = 0.01 rad already asks for the full
 // authority (beyond it the loop saturates; below it it stays linear), capped at a twentieth
-// of the sample rate. The SMC gets both surface poles there (c_i = eta_i = omega_i: s = e' +
+// of the sample rate and, when the plant flies the motors' lag T_m (plant.motor_lag), at
+// 0.5 / T_m (the lag's pole then costs atan(0.5) = 27 degrees of phase at the bandwidth). The SMC gets both surface poles there (c_i = eta_i = omega_i: s = e' +
 // c e and s' = -eta s on the model), the backstepping law k_bs_i = omega_i, the switching
 // gain k_i = A_i / 30 with a boundary layer Phi = omega_i e_lin / 6 (a small, smooth term on
 // top of the linear reaching law).

@@ -13,7 +13,7 @@ set(example_flags "")
 if(ROTORFORGE_SANITIZE)
   set(example_flags "-fsanitize=address,undefined -fno-omit-frame-pointer")
 endif()
-foreach(example sil_flight takeoff_fault)
+foreach(example sil_flight takeoff_fault firmware_loop)
   add_test(NAME examples.${example}
            COMMAND ${CMAKE_COMMAND} -DSTEP=run -DPREFIX=${prefix}
                    -DSOURCE=${PROJECT_SOURCE_DIR}/examples/${example}

@@ -51,9 +51,10 @@ TEST(MotorOutputs, EndsOfTheRangeAndNoLimit) {
   EXPECT_EQ(o.command[3], 0.0);         // a negative Omega^2 (ideal actuators) turns nothing
   EXPECT_EQ(o.rotor_speed[3], 0.0);
   EXPECT_EQ(o.thrust[3], 0.0);
-  // Half the full-scale thrust needs less than half the command on a convex curve.
+  // The curve lies below the straight line (T(c) <= T_max c): half the full-scale thrust needs
+  // more than half the command.
   const double half[4] = {5e5, 5e5, 5e5, 5e5};
-  EXPECT_LT(m.outputs(half).command[0], 0.5);
+  EXPECT_GT(m.outputs(half).command[0], 0.5);
   // No rotor speed limit: no full-scale thrust, command 0.
   const MotorModel<double> unlimited = model_with(0.4, std::numeric_limits<double>::infinity());
   EXPECT_EQ(unlimited.outputs(half).command[0], 0.0);

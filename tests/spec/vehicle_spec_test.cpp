@@ -32,7 +32,7 @@ TEST(VehicleSpec, APartialVehicleNamesEveryMissingKey) {
   EXPECT_EQ(e.line(), 2) << e.what();
   for (const char* k : {"thrust_coefficient", "rotor_inertia", "rotational_drag", "translational_drag", "max_rotor_speed", "frame"})
     EXPECT_TRUE(says(e, k)) << k << ": " << e.what();
-  EXPECT_FALSE(says(e, "inertia,")) << e.what();  // given
+  EXPECT_FALSE(says(e, " inertia,")) << e.what();  // given (rotor_inertia is not)
   EXPECT_TRUE(says(e, "crazyflie-2.1")) << e.what();  // the presets are offered
 }
 

@@ -6,6 +6,8 @@
 #   target.cortex_m4f_replay          within the bound, status equal, cost budget met
 #   target.cortex_m4f_same_trig       with one trigonometry on both sides: bit-identical
 #   target.cortex_m4f_broken_header   a header with one gain changed by 0.1 % must fail
+#   target.cortex_m4f_firmware_loop   examples/firmware_loop on the target: flies its vehicle
+#                                     model to the reference, commands within [0, 1]
 # Without arm-none-eabi-g++ or qemu-system-arm (scripts/setup.sh installs both) the tests
 # are reported as skipped, saying which is missing.
 include(${PROJECT_SOURCE_DIR}/cmake/RotorforgeGenerate.cmake)
@@ -20,7 +22,7 @@ endif()
 if(NOT QEMU_SYSTEM_ARM)
   string(APPEND missing " qemu-system-arm (Debian qemu-system-arm)")
 endif()
-set(target_tests cortex_m4f_replay cortex_m4f_same_trig cortex_m4f_broken_header)
+set(target_tests cortex_m4f_replay cortex_m4f_same_trig cortex_m4f_broken_header cortex_m4f_firmware_loop)
 if(missing)
   message(STATUS "target tests skipped: missing${missing}; run scripts/setup.sh")
   foreach(t ${target_tests})
@@ -45,6 +47,11 @@ add_custom_command(OUTPUT ${broken_design}
                    COMMENT "target test: design with a changed gain")
 rotorforge_generate_controller(target_broken DESIGN ${broken_design}
                                NAMESPACE target_ctrl SCALAR float HEADER target_ctrl.hpp)
+
+# examples/firmware_loop's header, as the example generates it (namespace quad, float).
+set(firmware_loop_dir ${PROJECT_SOURCE_DIR}/examples/firmware_loop)
+rotorforge_generate_controller(quad SPEC ${firmware_loop_dir}/quad.yaml SCALAR float)
+get_filename_component(firmware_loop_header_dir ${quad_HEADER} DIRECTORY)
 
 # The replay table, recorded from the host flight of the same header.
 add_executable(record_replay record_replay.cpp)
@@ -86,9 +93,10 @@ ExternalProject_Add(target_firmware
              -DCMAKE_BUILD_TYPE=Release
              -DHEADER_DIR=${header_dir} -DBROKEN_HEADER_DIR=${broken_header_dir}
              -DREPLAY_DATA=${replay_data} -DFIXED_TRIG=${CMAKE_CURRENT_SOURCE_DIR}/fixed_trig.c
+             -DFIRMWARE_LOOP_DIR=${firmware_loop_dir} -DFIRMWARE_LOOP_HEADER_DIR=${firmware_loop_header_dir}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
-  DEPENDS target_paper_generate target_broken_generate target_replay_data)
+  DEPENDS target_paper_generate target_broken_generate target_replay_data quad_generate)
 add_custom_target(rotorforge_target_tests ALL
                   DEPENDS target_firmware compare_target compare_target_fixed qemu_insn_count)
 
@@ -106,6 +114,10 @@ add_test(NAME target.cortex_m4f_broken_header
          COMMAND ${run} -DELF=${firmware_dir}/replay_broken.elf -DCOMPARE=$<TARGET_FILE:compare_target>
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_broken -DEXPECT=mismatch
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_target.cmake)
+add_test(NAME target.cortex_m4f_firmware_loop
+         COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM} -DELF=${firmware_dir}/firmware_loop.elf
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run_firmware_loop
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_firmware_loop.cmake)
 foreach(t ${target_tests})
   set_tests_properties(target.${t} PROPERTIES TIMEOUT 150 LABELS target)
 endforeach()

@@ -5,11 +5,13 @@
 #   BROKEN_HEADER_DIR  the same from a spec with one gain changed (the test of the test)
 #   REPLAY_DATA        the replay table written by record_replay
 #   FIXED_TRIG         tests/target/fixed_trig.c, the trigonometry shared with the host
+#   FIRMWARE_LOOP_DIR, FIRMWARE_LOOP_HEADER_DIR  examples/firmware_loop and its generated quad.hpp
 # Programs (each with a map file):
 #   replay.elf         the replay with newlib's libm
 #   replay_fixed.elf   the replay with fixed_trig.c in place of libm's functions
 #   replay_broken.elf  the replay of the broken header
 #   update_only.elf    control_step alone, for the code size of everything update() reaches
+#   firmware_loop.elf  examples/firmware_loop (target_main.cpp) with this project's start-up
 cmake_minimum_required(VERSION 3.16)
 project(rotorforge_target CXX C)
 
@@ -41,3 +43,11 @@ target_include_directories(update_only PRIVATE ${HEADER_DIR})
 target_compile_options(update_only PRIVATE ${common_options})
 target_link_options(update_only PRIVATE -nostartfiles -Wl,-e,control_step -Wl,-Map=update_only.map)
 target_link_libraries(update_only PRIVATE m)
+
+add_executable(firmware_loop ${FIRMWARE_LOOP_DIR}/target_main.cpp startup.cpp)
+set_target_properties(firmware_loop PROPERTIES SUFFIX .elf)
+target_include_directories(firmware_loop PRIVATE ${FIRMWARE_LOOP_DIR} ${FIRMWARE_LOOP_HEADER_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(firmware_loop PRIVATE ${common_options})
+target_link_options(firmware_loop PRIVATE -nostartfiles -T${link_script} -Wl,-Map=firmware_loop.map)
+target_link_libraries(firmware_loop PRIVATE m)
+set_property(TARGET firmware_loop APPEND PROPERTY LINK_DEPENDS ${link_script})
