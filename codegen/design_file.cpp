@@ -117,10 +117,8 @@ VehicleParams<double> read_vehicle(const JsonFields& in, const Json& root) {
   }
   if (!rotor_effectiveness(v).valid)
     in.fail("vehicle.rotors", "this rotor layout cannot make every roll, pitch, yaw and thrust input");
-  // Motors: absent from designs written before the motor model (no lag, linear curve).
-  if (j.contains("motor_time_constant"))
-    v.motor_time_constant = bounded_number(in, j, "motor_time_constant", P, "vehicle.motor_time_constant");
-  if (j.contains("thrust_curve")) v.thrust_curve = bounded_number(in, j, "thrust_curve", P, "vehicle.thrust_curve");
+  v.motor_time_constant = bounded_number(in, j, "motor_time_constant", P, "vehicle.motor_time_constant");
+  v.thrust_curve = bounded_number(in, j, "thrust_curve", P, "vehicle.thrust_curve");
   return v;
 }
 

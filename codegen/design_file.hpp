@@ -22,7 +22,7 @@
 namespace rotorforge::codegen {
 
 constexpr const char* kDesignFormat = "rotorforge-design";
-constexpr int kDesignFormatVersion = 2;  // 2: rotor layout, limits and robustness terms
+constexpr int kDesignFormatVersion = 3;  // 2: rotor layout, limits and robustness terms; 3: motors
 
 std::string write_design_json(const Design& d);
 

@@ -59,6 +59,9 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
+// A spec whose only content is its vehicle, for the cases about something else.
+constexpr const char* kVehicle = "vehicle: {preset: paper}\n";
+
 TEST_P(BadInput, ExitsWithTheContractCodeAndLeavesTheFolderAsItWas) {
   const BadRun& c = GetParam();
   TempDir d;
@@ -78,14 +81,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadRun{"ZeroMass", "vehicle:\n  mass: 0\n", "simulate {spec} -o {dir}", 2, "bad.yaml:2: vehicle.mass"},
         BadRun{"TypoKey", "vehicle:\n  inertia: [1, 1, 1]\n  mas: 2\n", "simulate {spec} -o {dir}", 2,
                "did you mean `mass`"},
-        BadRun{"UnknownScenario", "", "simulate {spec} --scenario paper-IV -o {dir}", 2, "unknown scenario `paper-IV`"},
-        BadRun{"UnknownController", "", "simulate {spec} --controller pid -o {dir}", 2, "unknown controller `pid`"},
-        BadRun{"OpenLoopWithoutInputs", "", "simulate {spec} --controller openloop -o {dir}", 2, "--inputs"},
-        BadRun{"MissingInputs", "", "simulate {spec} --controller openloop --inputs {dir}/none.csv -o {dir}", 2,
+        BadRun{"UnknownScenario", kVehicle, "simulate {spec} --scenario paper-IV -o {dir}", 2, "unknown scenario `paper-IV`"},
+        BadRun{"UnknownController", kVehicle, "simulate {spec} --controller pid -o {dir}", 2, "unknown controller `pid`"},
+        BadRun{"OpenLoopWithoutInputs", kVehicle, "simulate {spec} --controller openloop -o {dir}", 2, "--inputs"},
+        BadRun{"MissingInputs", kVehicle, "simulate {spec} --controller openloop --inputs {dir}/none.csv -o {dir}", 2,
                "none.csv"},
         BadRun{"UnreadableSpec", "", "simulate {dir}/missing.yaml -o {dir}", 2, "missing.yaml"},
-        BadRun{"NoOutput", "", "simulate {spec}", 2, "--output"},
-        BadRun{"OutputIsAFile", "", "simulate {spec} -o {dir}/keep.txt", 2, "not a folder"}),
+        BadRun{"NoOutput", kVehicle, "simulate {spec}", 2, "--output"},
+        BadRun{"OutputIsAFile", kVehicle, "simulate {spec} -o {dir}/keep.txt", 2, "not a folder"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Cli, UnwritableOutputFolderIsExit2) {

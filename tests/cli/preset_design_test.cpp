@@ -1,5 +1,5 @@
-// Every vehicle preset through `rotorforge design`, as a new user would start: the preset
-// alone, clipped rotors and the preset's motor lag (the defaults), a tiny tuning budget. The
+// Every vehicle preset through `rotorforge design`, as a new user would start: the preset's
+// vehicle, clipped rotors and its motor lag (the defaults), a tiny tuning budget. The
 // design must be flyable (exit 0: no tuning run diverges or asks the rotors for the
 // impossible), and the report must say the motor lag was flown.
 #include <gtest/gtest.h>
@@ -20,7 +20,10 @@ class PresetDesign : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PresetDesign, IsFlyableWithClippedRotorsAndMotorLag) {
   TempDir dir;
+  // The controller settings a user sets first: a tilt limit and a ramp-in onto the
+  // reference from the start offset (the vehicle is the preset's alone).
   const fs::path spec = dir.write("preset.yaml", "vehicle: {preset: " + GetParam() + R"(}
+controller: {max_tilt: 0.5, reference_ramp: 5.0}
 tuning:
   scenarios: [paper-I-offset]
   budget: 6

@@ -43,6 +43,8 @@ std::map<std::string, double> expected_config(const Design& d) {
     e["vehicle.rotor_thrust_coefficient" + k] = v.rotor_thrust_coefficient[i];
     e["vehicle.rotor_drag_torque_coefficient" + k] = v.rotor_drag_torque_coefficient[i];
   }
+  e["vehicle.motor_time_constant"] = v.motor_time_constant;
+  e["vehicle.thrust_curve"] = v.thrust_curve;
   e["min_rotor_speed"] = d.min_rotor_speed;
   e["reference_ramp"] = d.reference_ramp;
   e["integral_limit"] = d.integral_limit;

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 // A valid design.json, generated from a spec without an observer block by the tool itself.
 std::string generated_design_json() {
   TempDir tmp;
-  tmp.write("plain.yaml", "codegen:\n  namespace: bad_input_check\n");
+  tmp.write("plain.yaml", "vehicle: {preset: paper}\ncodegen:\n  namespace: bad_input_check\n");
   const CliResult r = run_cli("-q generate " + tmp.str() + "/plain.yaml -o " + tmp.str() + "/gen");
   if (r.code != 0) throw std::runtime_error("rotorforge generate failed: " + r.err);
   return read_file(tmp.path() / "gen/design.json");
@@ -91,7 +91,15 @@ std::vector<BadInputCase> make_cases() {
   const std::string sim = "simulate {dir}/bad.yaml -o {out}";
   const std::string tune = "-q tune {dir}/bad.yaml -o {out}";
   const std::string openloop = "simulate --controller openloop --inputs {dir}/U.csv -o {out}";
-  auto spec = [](const std::string& text) { return std::vector<std::pair<std::string, std::string>>{{"bad.yaml", text}}; };
+  // Every spec names its vehicle (docs/vehicles.md): a case about something else gets the
+  // paper's vehicle appended, after its own lines so that their numbers stay as shown.
+  auto with_vehicle = [](const std::string& text) {
+    if (text.rfind("vehicle", 0) == 0 || text.find("\nvehicle") != std::string::npos) return text;
+    return (text == "{}\n" ? std::string() : text) + "vehicle: {preset: paper, max_rotor_speed: 0}\n";
+  };
+  auto spec = [&](const std::string& text) {
+    return std::vector<std::pair<std::string, std::string>>{{"bad.yaml", with_vehicle(text)}};
+  };
   auto csv = [](const std::string& text) { return std::vector<std::pair<std::string, std::string>>{{"U.csv", text}}; };
   auto gains = [](const std::string& text) {
     return std::vector<std::pair<std::string, std::string>>{{"gains.json", text}};
@@ -117,6 +125,22 @@ std::vector<BadInputCase> make_cases() {
        {"bad.yaml:2: vehicle.inertia", "finite"}},
       {"NegativeMass", sim, spec("vehicle:\n  mass: -2\n"), 2, {"bad.yaml:2: vehicle.mass", "must be positive"}},
       {"ZeroMass", sim, spec("vehicle:\n  mass: 0\n"), 2, {"bad.yaml:2: vehicle.mass", "must be positive"}},
+      {"VehicleMissing", sim, {{"bad.yaml", "simulation:\n  duration: 3\n"}}, 2,
+       {"bad.yaml:1: vehicle", "missing", "preset"}},
+      {"VehiclePartial", sim, spec("vehicle:\n  mass: 1.5\n  inertia: [0.02, 0.02, 0.04]\n"), 2,
+       {"bad.yaml:2: vehicle.arm_length", "missing", "thrust_coefficient", "max_rotor_speed"}},
+      {"VehicleUnknownPreset", sim, spec("vehicle: {preset: crazyflie}\n"), 2,
+       {"bad.yaml:1: vehicle.preset", "did you mean `crazyflie-2.1`"}},
+      {"MassInGrams", sim, spec("vehicle:\n  preset: crazyflie-2.1\n  mass: 27\n"), 2,
+       {"bad.yaml:3: vehicle.mass", "thrust-to-weight", "grams"}},
+      {"ThrustToWeightBelowOne", sim, spec("vehicle:\n  preset: paper\n  mass: 4.8\n"), 2,
+       {"bad.yaml:3: vehicle.mass", "cannot take off"}},
+      {"RotorSpeedInRpm", sim, spec("vehicle:\n  preset: crazyflie-2.1\n  max_rotor_speed: 22000\n"), 2,
+       {"bad.yaml:3: vehicle.max_rotor_speed", "rpm", "2303.8 rad/s"}},
+      {"ArmLengthInMillimetres", sim, spec("vehicle:\n  preset: crazyflie-2.1\n  arm_length: 46\n"), 2,
+       {"bad.yaml:3: vehicle.arm_length", "in mm"}},
+      {"MotorLagWithoutTimeConstant", sim, spec("vehicle: {preset: paper}\nplant: {motor_lag: on}\n"), 2,
+       {"bad.yaml:2: plant.motor_lag", "vehicle.motor_time_constant"}},
       {"ZeroInertia", sim, spec("vehicle:\n  inertia: [1.25, 0, 2.5]\n"), 2,
        {"bad.yaml:2: vehicle.inertia", "must be positive"}},
       {"NegativeInertia", sim, spec("vehicle:\n  inertia: [1.25, 1.25, -2.5]\n"), 2,
@@ -193,17 +217,17 @@ std::vector<BadInputCase> make_cases() {
       {"InputsCsvHeaderOnly", openloop, csv("t,U1,U2,U3,U4\n"), 2, {"U.csv: rows", "no input rows"}},
       // --- waypoint and sample references (docs/missions.md) -----------------------------------
       {"WaypointCsvBadNumber", "simulate {dir}/m.yaml --scenario m -o {out}",
-       {{"m.yaml", "scenarios:\n  - name: m\n    reference: {type: waypoints, file: wp.csv}\n"},
+       {{"m.yaml", with_vehicle("scenarios:\n  - name: m\n    reference: {type: waypoints, file: wp.csv}\n")},
         {"wp.csv", "t,x,y,z,yaw\n0,0,0,0,0\n2,1,one,1,0\n"}},
        2, {"wp.csv:3: y", "expected a number"}},
       {"WaypointCsvMissing", "simulate {dir}/m.yaml --scenario m -o {out}",
-       {{"m.yaml", "scenarios:\n  - name: m\n    reference: {type: waypoints, file: none.csv}\n"}}, 2,
+       {{"m.yaml", with_vehicle("scenarios:\n  - name: m\n    reference: {type: waypoints, file: none.csv}\n")}}, 2,
        {"none.csv: reference.file", "cannot open"}},
       {"WaypointPointsRowLength", "simulate {dir}/m.yaml --scenario m -o {out}",
-       {{"m.yaml", "scenarios:\n  - name: m\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [1, 1, 1, 0]]\n"}},
+       {{"m.yaml", with_vehicle("scenarios:\n  - name: m\n    reference:\n      type: waypoints\n      points: [[0, 0, 0, 0, 0], [1, 1, 1, 0]]\n")}},
        2, {"m.yaml:5: scenarios[].reference.points", "(5 numbers), got 4"}},
       {"SampleCsvPartialDerivatives", "simulate {dir}/m.yaml --scenario m -o {out}",
-       {{"m.yaml", "scenarios:\n  - name: m\n    reference: {type: samples, file: s.csv}\n"},
+       {{"m.yaml", with_vehicle("scenarios:\n  - name: m\n    reference: {type: samples, file: s.csv}\n")},
         {"s.csv", "t,x,y,z,vx\n0,0,0,0,0\n1,1,0,0,1\n"}},
        2, {"s.csv:1: header", "all six or none"}},
       {"OpenLoopWithoutInputs", "simulate --controller openloop -o {out}", {}, 2, {"--inputs"}},
