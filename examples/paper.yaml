@@ -2,7 +2,8 @@
 # Observer-Based Fault Estimation for a Quadrotor UAV" (Chen et al., IEEE TIE 63(8), 2016).
 # This file is built into the tool: `rotorforge design` without a SPEC uses it, and
 # `rotorforge spec --print` prints it as a starting point. Every key is documented in
-# docs/spec.md; a key left out takes its default.
+# docs/spec.md. The vehicle block is the `paper` preset written out (docs/vehicles.md): a spec
+# gives every physical vehicle key or names a preset; any other key left out takes its default.
 
 vehicle:                              # Table 1, case 1; ERRATA.md defaults for the rest
   mass: 2.0                           # kg

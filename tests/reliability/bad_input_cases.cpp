@@ -129,7 +129,7 @@ std::vector<BadInputCase> make_cases() {
        {"bad.yaml:1: vehicle", "missing", "preset"}},
       {"VehiclePartial", sim, spec("vehicle:\n  mass: 1.5\n  inertia: [0.02, 0.02, 0.04]\n"), 2,
        {"bad.yaml:2: vehicle.arm_length", "missing", "thrust_coefficient", "max_rotor_speed"}},
-      {"VehicleUnknownPreset", sim, spec("vehicle: {preset: crazyflie}\n"), 2,
+      {"VehicleUnknownPreset", sim, spec("vehicle: {preset: crazyflie-21}\n"), 2,
        {"bad.yaml:1: vehicle.preset", "did you mean `crazyflie-2.1`"}},
       {"MassInGrams", sim, spec("vehicle:\n  preset: crazyflie-2.1\n  mass: 27\n"), 2,
        {"bad.yaml:3: vehicle.mass", "thrust-to-weight", "grams"}},

@@ -106,9 +106,9 @@ TEST(VehicleSpec, MillimetresForMetresAreCaught) {
 }
 
 TEST(VehicleSpec, UnknownPresetSuggestsTheNearest) {
-  const InputError e = vehicle_error("vehicle: {preset: crazyflie}\n");
+  const InputError e = vehicle_error("vehicle: {preset: crazyflie-21}\n");
   EXPECT_EQ(e.field(), "vehicle.preset");
-  EXPECT_TRUE(says(e, "crazyflie-2.1")) << e.what();
+  EXPECT_TRUE(says(e, "did you mean `crazyflie-2.1`")) << e.what();
 }
 
 TEST(VehicleSpec, MotorLagFollowsTheTimeConstantAndTheActuators) {
