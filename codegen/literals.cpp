@@ -33,6 +33,12 @@ std::string float_literal(double value) {
   require_finite(value, "float");
   const float f = static_cast<float>(value);  // round to nearest
   if (!std::isfinite(f)) throw std::invalid_argument("the number " + double_literal(value) + " overflows float");
+  // A non-zero number that becomes 0 or a subnormal in float (below FLT_MIN = 1.17549435e-38)
+  // would change the law silently: a zero thrust coefficient or sample period gives a header
+  // that returns the fail-safe command on every input.
+  if (value != 0.0 && !std::isnormal(f))
+    throw std::invalid_argument("the number " + double_literal(value) +
+                                " underflows float (below the smallest normal float, 1.17549435e-38)");
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
   return as_floating(buf) + "f";

@@ -11,7 +11,8 @@ namespace rotorforge::codegen {
 
 enum class ScalarType { kDouble, kFloat };
 
-// Throws std::invalid_argument for NaN, infinity, or a double that overflows float.
+// Throws std::invalid_argument for NaN, infinity, or a double that overflows float or, being
+// non-zero, underflows it (becomes 0 or a subnormal).
 std::string double_literal(double value);
 std::string float_literal(double value);
 std::string scalar_literal(double value, ScalarType type);

@@ -9,7 +9,9 @@ namespace rotorforge::codegen {
 
 // Empty when `name` is usable as the header's namespace, else the reason: it must be a C++
 // identifier ([A-Za-z_][A-Za-z0-9_]*), not a keyword or alternative token, and not reserved
-// to the implementation (a leading underscore, or a double underscore anywhere).
+// to the implementation (a leading underscore, or a double underscore anywhere), and not a
+// macro or global name of the standard headers or the compiler (NULL, M_PI, errno, linux,
+// size_t, main, sqrt, ...).
 std::string namespace_problem(const std::string& name);
 
 // Empty when `name` is a plain file name that lands inside the output folder (no '/', no

@@ -20,6 +20,53 @@ const std::string& file_of(const FileSet& files, const std::string& name) {
   return it->second;
 }
 
+// With --scalar float, every number of the vehicle, the gains and the settings must be a
+// float as well (literals.hpp): named here, so that the error says which value it is.
+void float_problems(const Design& d, const std::string& source) {
+  auto check = [&](const std::string& field, double x) {
+    try {
+      (void)float_literal(x);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(source, 0, field, std::string("cannot be written as float: ") + e.what());
+    }
+  };
+  const VehicleParams<double>& v = d.vehicle;
+  check("vehicle.mass", v.mass);
+  check("vehicle.arm_length", v.arm_length);
+  check("vehicle.thrust_coefficient", v.thrust_coefficient);
+  check("vehicle.drag_torque_coefficient", v.drag_torque_coefficient);
+  check("vehicle.rotor_inertia", v.rotor_inertia);
+  check("vehicle.gravity", v.gravity);
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = "[" + std::to_string(i) + "]";
+    check("vehicle.inertia" + k, v.inertia[i]);
+    check("vehicle.rotational_drag" + k, v.rotational_drag[i]);
+    check("vehicle.translational_drag" + k, v.translational_drag[i]);
+  }
+  for (int i = 0; i < 4; ++i) {
+    const std::string k = "[" + std::to_string(i) + "]";
+    check("vehicle.rotors" + k + ".thrust_coefficient", v.rotor_thrust_coefficient[i]);
+    check("vehicle.rotors" + k + ".drag_torque_coefficient", v.rotor_drag_torque_coefficient[i]);
+    check("vehicle.rotors" + k + ".position[0]", v.rotor_position[i][0]);
+    check("vehicle.rotors" + k + ".position[1]", v.rotor_position[i][1]);
+  }
+  check("controller.sample_period", d.sample_period);
+  check("vehicle.max_rotor_speed", d.max_rotor_speed);
+  check("vehicle.min_rotor_speed", d.min_rotor_speed);
+  const ControllerGains<double>& g = d.gains;
+  for (int i = 0; i < 3; ++i) {
+    const std::string k = "[" + std::to_string(i) + "]";
+    check("controller.c" + k, g.c[i]);
+    check("controller.k" + k, g.k[i]);
+    check("controller.k_bs" + k, g.k_bs[i]);
+    check("controller.eta" + k, g.eta[i]);
+    check("controller.integral" + k, g.integral[i]);
+  }
+  for (int i = 0; i < 6; ++i) check("controller.rho[" + std::to_string(i) + "]", g.rho[i]);
+  check("controller.boundary_layer", g.boundary_layer);
+  check("controller.command_filter.frequency", g.filter_frequency);
+}
+
 void validate(const Design& d, const std::string& source) {
   if (const std::string p = namespace_problem(d.codegen.name_space); !p.empty())
     throw InputError(source, 0, "codegen.namespace", p);
@@ -27,6 +74,7 @@ void validate(const Design& d, const std::string& source) {
     throw InputError(source, 0, "codegen.scalar", p);
   if (const std::string p = header_name_problem(d.codegen.header); !p.empty())
     throw InputError(source, 0, "codegen.header", p);
+  if (d.codegen.scalar == "float") float_problems(d, source);
   if (d.observer && !d.observer->certificate.at("passed").get<bool>())
     throw NoSolution("certificate", "the design's observer failed its certificate (" +
                                         d.observer->certificate.value("first_failure", std::string("?")) +

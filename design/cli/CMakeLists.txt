@@ -1,6 +1,6 @@
 set(ROTORFORGE_CLI_SOURCES common_options.cpp simulate_command.cpp spec_command.cpp compare_command.cpp
     did_you_mean_cli.cpp completion_command.cpp)
-foreach(f lmi_command.cpp lmi_subcommand.cpp tune_subcommand.cpp generate_subcommand.cpp design_subcommand.cpp
+foreach(f lmi_command.cpp lmi_heartbeat.cpp lmi_subcommand.cpp tune_subcommand.cpp generate_subcommand.cpp design_subcommand.cpp
         design_verification.cpp design_report.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND ROTORFORGE_CLI_SOURCES ${f})

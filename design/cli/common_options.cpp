@@ -1,9 +1,13 @@
 #include "design/cli/common_options.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/lmi/observer_yaml.hpp"
@@ -52,21 +56,47 @@ void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::st
   } catch (const nlohmann::json::exception& e) {  // syntax errors and number overflow
     throw InputError(file, 0, "(syntax)", std::string("malformed JSON: ") + e.what());
   }
+  if (j.is_object() && j.contains("format") && j["format"] == "rotorforge-design")
+    throw InputError(file, 0, "format",
+                     "this is a design.json, not a gains.json: its gains (controller.gains.*.value) would go unused; "
+                     "give the gains.json that `rotorforge tune` or `design` writes");
   if (!j.is_object() || !j.contains("controller") || !j["controller"].is_object())
     throw InputError(file, 0, "controller", "a gains file needs a `controller` block");
   const nlohmann::json& c = j["controller"];
+  // Every key is a gain this reader applies: a misspelt or foreign one would be ignored.
+  static const char* const kGains[] = {"c", "k", "rho", "k_bs", "eta", "integral", "boundary_layer", "command_filter"};
+  std::vector<std::string> known(std::begin(kGains), std::end(kGains));
+  for (const auto& [key, value] : c.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string msg = "unknown gain `" + key + "`";
+      const std::string near = spec::suggest(key, known);
+      if (!near.empty()) msg += "; did you mean `" + near + "`?";
+      throw InputError(file, 0, "controller." + key, msg + " (known: c, k, rho, k_bs, eta, integral, boundary_layer, "
+                                                         "command_filter.frequency)");
+    }
+    if (key == "command_filter") {
+      if (!value.is_object()) throw InputError(file, 0, "controller.command_filter", "expected a block {\"frequency\": ...}");
+      for (const auto& [sub, unused] : value.items())
+        if (sub != "frequency")
+          throw InputError(file, 0, "controller.command_filter." + sub, "unknown gain; expected `frequency`");
+    }
+  }
   ControllerGains<double>& g = s.controller.gains;
   read_gain(c, "c", g.c, 3, file);
   read_gain(c, "k", g.k, 3, file);
   read_gain(c, "rho", g.rho, 6, file);
   read_gain(c, "k_bs", g.k_bs, 3, file);
+  read_gain(c, "eta", g.eta, 3, file);
+  read_gain(c, "integral", g.integral, 3, file);
   read_gain(c, "boundary_layer", &g.boundary_layer, 1, file);
   read_gain(c, "command_filter.frequency", &g.filter_frequency, 1, file);
 }
 
 spec::Spec load_spec_with_gains(const std::string& spec_file, const std::string& gains_file) {
   spec::Spec s = spec::load_spec(spec_file);
-  if (!gains_file.empty()) apply_gains_json(s, read_text_file(gains_file, "--gains"), gains_file);
+  if (!gains_file.empty())
+    apply_gains_json(s, read_bounded(gains_file, limits::kMaxDesignJsonBytes, "--gains", "kMaxDesignJsonBytes"),
+                     gains_file);
   return s;
 }
 
@@ -85,7 +115,14 @@ void add_tuning_overrides(CLI::App* c, TuningOverrides& o) {
 void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s) {
   if (o.budget && o.budget->count() > 0) {
     if (o.budget_value < 1) throw InputError("", 0, "--budget", "needs at least one evaluation");
+    // The same upper bound as the spec's tuning.budget (the key table is its one source).
+    const spec::KeyInfo* k = spec::find_key("tuning.budget");
+    if (k && static_cast<double>(o.budget_value) > k->max)
+      throw InputError("", 0, "--budget", "value " + std::to_string(o.budget_value) + " is more than " +
+                                              std::to_string(static_cast<long long>(k->max)) +
+                                              " evaluations, the limit of tuning.budget");
     s.tuning.budget = o.budget_value;
+    if (const std::string why = spec::tuning_work_problem(s); !why.empty()) throw InputError("", 0, "--budget", why);
   }
   if (o.seed && o.seed->count() > 0) {
     if (o.seed_value < 0 || o.seed_value > 4294967295LL) throw InputError("", 0, "--seed", "must lie in [0, 4294967295]");

@@ -6,6 +6,7 @@
 #include "design/cli/commands.hpp"
 #include "design/cli/common_options.hpp"
 #include "design/common/output_dir.hpp"
+#include "design/common/text_checks.hpp"
 #include "design/report/gnuplot.hpp"
 #include "design/report/metrics_table.hpp"
 #include "design/report/trajectory_plots.hpp"
@@ -42,9 +43,11 @@ void register_compare(CLI::App& app, GlobalOptions& g) {
         runs::RunOptions ro;
         ro.controller = k;
         ro.plant = plant;
-        const sim::SimulationResult r = run_with_observer(s, *sc, ro, "");
+        // The scenario name passed name_problem() at load; staged_path() refuses anything
+        // but a plain file name all the same. The trace streams to disk as it is recorded.
         const std::string csv = sc->name + "_" + runs::to_string(k) + ".csv";
-        out.stage(csv, r.trace.to_csv());
+        ro.trace_file = out.staged_path(csv).string();
+        const sim::SimulationResult r = run_with_observer(s, *sc, ro, "");
         traces.push_back({k == runs::ControllerKind::kBsmc ? "BSMC" : "standard backstepping", csv});
         rows.push_back(r.metrics);
         all.push_back(sim::to_json(r.metrics));
@@ -59,7 +62,7 @@ void register_compare(CLI::App& app, GlobalOptions& g) {
            report::plot_trajectories(out.staging().string(), sc->name, sc->name + ": " + sc->description, traces, ps))
         plots += "![" + f + "](" + f + ")\n";
     }
-    std::string md = "# BSMC against standard backstepping\n\nSpec: `" + s.file + "`, plant: " +
+    std::string md = "# BSMC against standard backstepping\n\nSpec: " + markdown_text(s.file) + ", plant: " +
                      model::to_string(plant) + ".\n\n" + report::metrics_table(rows) + "\n" + plots;
     out.stage("compare.md", md);
     out.stage("metrics.json", all.dump(2) + "\n");

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "design/lmi/builtin_models.hpp"
+#include "design/common/text_checks.hpp"
 #include "design/report/metrics_table.hpp"
 
 namespace rotorforge::cli {
@@ -16,6 +17,7 @@ namespace rotorforge::cli {
 namespace {
 
 std::string num(double v, const char* fmt = "%.4g") {
+  if (!std::isfinite(v)) return "not measured";  // never "nan" in a table
   char buf[64];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
@@ -148,7 +150,7 @@ void gains_section(std::ostringstream& o, const spec::Spec& s, const ControllerG
 std::string design_report_markdown(const DesignReport& r) {
   std::ostringstream o;
   const spec::Spec& s = *r.spec;
-  o << "# rotorforge design report\n\nSpec: `" << s.file << "`. Design: [design.json](design.json); header: ["
+  o << "# rotorforge design report\n\nSpec: " << markdown_text(s.file) << ". Design: [design.json](design.json); header: ["
     << s.codegen.header << "](" << s.codegen.header << ") (namespace `" << s.codegen.name_space << "`, "
     << s.codegen.scalar << ").\n\n";
   vehicle_section(o, s);

@@ -18,6 +18,7 @@
 #include "design/cli/commands.hpp"
 #include "design/cli/common_options.hpp"
 #include "design/cli/design_verification.hpp"
+#include "design/cli/lmi_heartbeat.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
@@ -88,7 +89,9 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     std::optional<observer::ObserverDesign> obs;
     std::optional<runs::TakeoffObserverGains> takeoff;
     if (s.observer.IsDefined() && !s.observer.IsNull()) {
-      obs = observer::design_observer(observer::observer_problem_from_yaml(s.observer, s.file));
+      const observer::ObserverProblem problem = observer::observer_problem_from_yaml(s.observer, s.file);
+      LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
+      obs = observer::design_observer(problem, beat.options());
       rep.observer = &*obs;
       takeoff = takeoff_observer(s, "");
       out.stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");

@@ -1,9 +1,9 @@
 #include "design/cli/design_verification.hpp"
 
-#include <fstream>
-
 #include "codegen/design_file.hpp"
 #include "design/cli/common_options.hpp"
+#include "design/common/errors.hpp"
+#include "design/common/text_checks.hpp"
 #include "design/lmi/certificate.hpp"
 #include "design/lmi/observer_problem.hpp"
 #include "design/report/trajectory_plots.hpp"
@@ -19,8 +19,11 @@ Eigen::MatrixXd to_eigen(const codegen::Matrix& m) {
   return e;
 }
 
-void write_trace(const std::string& dir, const std::string& name, const sim::Trace& t) {
-  std::ofstream(dir + "/" + name, std::ios::binary) << t.to_csv();
+// Where a run's trace streams to: `name` inside the staging folder, and nowhere else.
+std::string trace_path(const std::string& dir, const std::string& name) {
+  if (const std::string p = plain_file_name_problem(name); !p.empty())
+    throw InputError(dir + "/" + name, 0, "-o", "refusing to write outside the output folder: " + p);
+  return dir + "/" + name;
 }
 
 // The scenarios whose figures the report shows: the paper's Figs. 3-8, the built-in
@@ -52,14 +55,12 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
         ro.plant = plant;
         ro.record_trace = plotted(final_spec, sc) && plant == model::PlantModel::kDesign;
         ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? observer : nullptr;
+        const std::string csv = sc.name + "_" + runs::to_string(k) + ".csv";
+        if (ro.record_trace) ro.trace_file = trace_path(plot_dir, csv);
         const sim::SimulationResult r = runs::run_scenario(final_spec, sc, ro);
         v.rows.push_back(r.metrics);
         if (r.metrics.divergence.diverged) ++v.diverged_runs;
-        if (ro.record_trace) {
-          const std::string csv = sc.name + "_" + runs::to_string(k) + ".csv";
-          write_trace(plot_dir, csv, r.trace);
-          traces.push_back({k == runs::ControllerKind::kBsmc ? "BSMC" : "standard backstepping", csv});
-        }
+        if (ro.record_trace) traces.push_back({k == runs::ControllerKind::kBsmc ? "BSMC" : "standard backstepping", csv});
       }
     }
     report::PlotSettings ps;
@@ -76,12 +77,12 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
       std::vector<report::TraceFile> traces;
       for (const char* law : {"adaptive", "fast"}) {
         runs::RunOptions ro;
+        const std::string csv = std::string(name) + "_" + law + ".csv";
+        ro.trace_file = trace_path(plot_dir, csv);
         const sim::SimulationResult r = run_with_observer(final_spec, *sc, ro, law);
         FaultEstimationRow row{name, law, r.metrics.fault_rms_error, r.metrics.fault_max_error,
                                r.metrics.rms_altitude_error, r.metrics.fault_settling_times};
         v.faults.push_back(row);
-        const std::string csv = std::string(name) + "_" + law + ".csv";
-        write_trace(plot_dir, csv, r.trace);
         traces.push_back({std::string(law) + " law", csv});
       }
       for (const std::string& f : report::plot_fault(plot_dir, name, std::string(name) + ": fault and its estimate", traces))

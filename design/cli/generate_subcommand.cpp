@@ -9,7 +9,9 @@
 #include "codegen/design_file.hpp"
 #include "codegen/generate.hpp"
 #include "design/cli/commands.hpp"
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/spec/spec.hpp"
 
@@ -50,7 +52,7 @@ void register_generate(CLI::App& app, GlobalOptions& g) {
     std::string source;
     bool from_spec = true;
     if (!o->input.empty()) {
-      const std::string text = read_text_file(o->input, "INPUT");
+      const std::string text = read_bounded(o->input, limits::kMaxDesignJsonBytes, "INPUT", "kMaxDesignJsonBytes");
       from_spec = !(has_json_extension(o->input) || codegen::looks_like_design_json(text));
       source = o->input;
       design = from_spec ? codegen::design_from_spec_as_written(spec::load_spec_text(text, o->input))

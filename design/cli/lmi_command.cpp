@@ -10,7 +10,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "design/cli/lmi_heartbeat.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/lmi/observer_json.hpp"
 
@@ -43,46 +45,25 @@ void print_verdict(std::ostream& out, const observer::Certificate& c) {
     out << "  certificate: FAILED at " << c.first_failure << ": " << c.reason << "\n";
 }
 
-// Writes dir/name so that readers see either no file or the whole file: the text goes to a
-// temporary name in the same directory (same file system), which is then renamed.
-void write_atomically(const fs::path& dir, const std::string& name, const std::string& text) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw InputError(dir.string(), 0, "-o", "cannot create the output directory: " + ec.message());
-  const fs::path target = dir / name;
-  const fs::path tmp = dir / ("." + name + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << text;
-    f.close();
-    if (!f) {
-      fs::remove(tmp, ec);
-      throw InputError(target.string(), 0, "-o", "cannot be written");
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(target.string(), 0, "-o", "cannot be written: " + ec.message());
-  }
-}
-
 }  // namespace
 
 int run_lmi_design(const observer::ObserverProblem& problem, const std::string& out_dir,
-                   bool json_stdout) {
+                   bool json_stdout, bool quiet) {
+  // Exclusive and all-or-nothing like every command's output (output_dir.hpp); created
+  // before the solve so that a bad -o fails at once.
+  OutputDir out(out_dir);
   observer::ObserverDesign d;
   try {
-    d = observer::design_observer(problem);
+    LmiHeartbeat beat("lmi", static_cast<long>(problem.A.rows()), !quiet);
+    d = observer::design_observer(problem, beat.options());
   } catch (const NoSolution& e) {
     std::cerr << "rotorforge lmi: no observer for model " << problem.model << ": " << e.what()
               << "\n";
     return 1;
   }
   const std::string text = observer::design_to_json(d).dump(2) + "\n";
-  write_atomically(out_dir, "observer.json", text);
+  out.stage("observer.json", text);
+  out.commit();
   std::cerr << std::setprecision(6) << "rotorforge lmi: model " << d.problem.model << ", law "
             << observer::law_name(d.problem.law) << ", objective "
             << observer::objective_name(d.problem.objective.kind) << " = " << d.objective_value

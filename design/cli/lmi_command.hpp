@@ -13,7 +13,7 @@ namespace rotorforge::cli {
 // goes to stderr. Returns 0, or 1 when the LMI has no certified solution (nothing is
 // written). Bad input throws InputError (exit 2), including an out_dir that cannot be written.
 int run_lmi_design(const observer::ObserverProblem& problem, const std::string& out_dir,
-                   bool json_stdout);
+                   bool json_stdout, bool quiet = false);
 
 // Certifies the matrices in json_file. Returns 0 when every condition holds, 1 naming the
 // first failing condition on stderr. With json_stdout the certificate is printed to stdout as

@@ -8,7 +8,7 @@
 
 namespace rotorforge::cli {
 
-void register_lmi(CLI::App& app, GlobalOptions&) {
+void register_lmi(CLI::App& app, GlobalOptions& g) {
   struct Options { std::string spec, out, check; bool json = false; };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand("lmi", "Solve the observer LMI (51) of Theorem 4.1, or certify given matrices");
@@ -16,7 +16,8 @@ void register_lmi(CLI::App& app, GlobalOptions&) {
   c->add_option("-o,--output", o->out, "Output folder for observer.json");
   c->add_option("--check", o->check, "observer.json-format file holding A, B, C, E, P, F and Y or L to certify");
   c->add_flag("--json", o->json, "Print the result object on stdout");
-  c->callback([o]() {
+  c->add_flag("-q,--quiet", g.quiet, "Print no progress lines");
+  c->callback([o, &g]() {
     int code = 0;
     if (!o->check.empty()) {
       if (!o->spec.empty() || !o->out.empty())
@@ -27,7 +28,7 @@ void register_lmi(CLI::App& app, GlobalOptions&) {
       const spec::Spec s = spec::load_spec(o->spec);
       if (!s.observer.IsDefined() || s.observer.IsNull())
         throw InputError(s.file, 0, "observer", "the spec has no observer: block to design");
-      code = run_lmi_design(observer::observer_problem_from_yaml(s.observer, s.file), o->out, o->json);
+      code = run_lmi_design(observer::observer_problem_from_yaml(s.observer, s.file), o->out, o->json, g.quiet);
     }
     if (code != 0) throw CLI::RuntimeError(code);
   });

@@ -8,10 +8,13 @@
 #include "design/cli/completion_command.hpp"
 #include "design/cli/did_you_mean_cli.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
 #include "design/common/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace rotorforge;
+  // Before any thread starts: SIGINT/SIGTERM/SIGHUP leave no staging folder (output_dir.hpp).
+  install_output_signal_handling();
   CLI::App app{"rotorforge: design, tune and generate robust backstepping sliding-mode quadrotor "
                "controllers (Chen et al., IEEE TIE 2016)"};
   app.set_version_flag("--version", std::string("rotorforge ") + kVersion + " (git " + kGitRevision + ")");

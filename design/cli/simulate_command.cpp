@@ -44,10 +44,17 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
       throw InputError("", 0, "--inputs", "--inputs is only used with --controller openloop");
     }
     const sim::Scenario& sc = runs::scenario_by_name(s, o->scenario);
+    // A window no control step reaches would give no errors at all: bad input here, where
+    // the one run is the whole answer (tables of many runs say "not measured" instead).
+    if (!(s.simulation.window[0] < sc.duration))
+      throw InputError(s.file, 0, "simulation.window",
+                       "the window [" + std::to_string(s.simulation.window[0]) + ", " +
+                           std::to_string(s.simulation.window[1]) + "] s starts after the end of scenario `" + sc.name +
+                           "` (" + std::to_string(sc.duration) + " s): nothing would be measured");
     OutputDir out(o->out);
+    ro.trace_file = out.staged_path("trace.csv").string();  // streamed, never held whole
     const sim::SimulationResult r = run_with_observer(s, sc, ro, o->observer_law);
     const nlohmann::json m = sim::to_json(r.metrics);
-    out.stage("trace.csv", r.trace.to_csv());
     out.stage("metrics.json", m.dump(2) + "\n");
     out.commit();
     if (o->json) std::cout << m.dump(2) << "\n";

@@ -56,6 +56,7 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
   const lmi::Solution s = lmi::solve(m.problem, so);
   acc.solve_seconds += s.solve_seconds;
   acc.solver_calls += 1;
+  if (o.on_solve) o.on_solve(acc.solver_calls, acc.solve_seconds);
   Attempt a;
   a.status = s.status;
   if (!s.ok()) return a;

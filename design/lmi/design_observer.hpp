@@ -2,6 +2,8 @@
 // the chosen objective, solved with the LMI layer and accepted only with a passing certificate.
 #pragma once
 
+#include <functional>
+
 #include <Eigen/Dense>
 
 #include "design/lmi/certificate.hpp"
@@ -31,6 +33,9 @@ struct DesignOptions {
   double bisection_tolerance = 1e-3;
   int max_bisection_steps = 40;
   CertificateTolerances tolerances;
+  // Called after every solver call with the calls and the solver seconds so far (progress
+  // output of long solves; may be empty).
+  std::function<void(int calls, double seconds)> on_solve;
 };
 
 // Throws InputError for inconsistent sizes or parameters (Gamma, sigma, the objective's

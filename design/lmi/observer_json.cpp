@@ -4,7 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 #include "design/lmi/builtin_models.hpp"
 
 namespace rotorforge::observer {
@@ -203,11 +205,7 @@ CheckInput check_input_from_json(const json& j, const std::string& file) {
 }
 
 CheckInput read_check_input(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, 0, "", "cannot be read");
-  std::stringstream buffer;
-  buffer << f.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_bounded(path, limits::kMaxDesignJsonBytes, "", "kMaxDesignJsonBytes");
   json j;
   try {
     j = json::parse(text);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/lmi/did_you_mean.hpp"
 
@@ -139,6 +140,11 @@ void read_model(const BlockReader& r, ObserverProblem& p) {
   p.E = r.matrix("E");
   const auto n = p.A.rows();
   if (p.A.cols() != n) r.fail("A", "must be square, it is " + dims(p.A));
+  // The SDP of (51) has O(n^2) unknowns and its solve time grows like n^6: bounded before
+  // any solver work (design/common/limits.hpp).
+  if (n > limits::kMaxObserverStates)
+    r.fail("A", "has " + std::to_string(n) + " states, more than the limit kMaxObserverStates = " +
+                    std::to_string(limits::kMaxObserverStates));
   if (p.B.rows() != n)
     r.fail("B", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.B));
   if (p.C.cols() != n)

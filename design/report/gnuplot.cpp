@@ -16,7 +16,10 @@ bool gnuplot_available() {
 std::string gp_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
+    // Inside '...' gnuplot expands nothing (no backquote, no @macro, no escape); a line
+    // break would end the string and the command, so control characters become spaces.
     if (c == '\'') out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += ' ';
     else out += c;
   }
   return out + "'";

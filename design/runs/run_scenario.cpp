@@ -37,6 +37,7 @@ sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptio
   if (spec.controller.max_rotor_speed > 0) o.max_rotor_speed = spec.controller.max_rotor_speed;
   o.min_rotor_speed = spec.controller.min_rotor_speed;
   o.transient = spec.simulation.transient;
+  if (opt.record_trace) o.trace_file = opt.trace_file;
   return o;
 }
 

@@ -22,6 +22,8 @@ struct RunOptions {
   ControllerKind controller = ControllerKind::kBsmc;
   model::PlantModel plant = model::PlantModel::kDesign;
   bool record_trace = true;
+  // With record_trace: stream the trace to this file instead of holding it (sim::Trace).
+  std::string trace_file;
   const std::vector<sim::InputSample>* inputs = nullptr;  // for kOpenLoop
   // When set, the controller flies with this fault observer (scenarios with a fault).
   const TakeoffObserverGains* observer = nullptr;

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 
 namespace rotorforge::sim {
 
@@ -101,12 +103,7 @@ CsvColumns parse_csv_columns(const std::string& text, const std::string& file,
 std::string read_csv_file(const std::string& path, const std::string& field) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, field, "is a folder, not a CSV file");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, field, "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) throw InputError(path, 0, field, "cannot read the file");
-  return ss.str();
+  return read_bounded(path, limits::kMaxCsvBytes, field, "kMaxCsvBytes");
 }
 
 }  // namespace rotorforge::sim

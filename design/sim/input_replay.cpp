@@ -5,7 +5,9 @@
 #include <limits>
 #include <sstream>
 
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 
 namespace rotorforge::sim {
 
@@ -77,11 +79,7 @@ std::vector<InputSample> parse_input_csv(const std::string& text, const std::str
 }
 
 std::vector<InputSample> load_input_csv(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, "--inputs", "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_input_csv(ss.str(), path);
+  return parse_input_csv(read_bounded(path, limits::kMaxCsvBytes, "--inputs", "kMaxCsvBytes"), path);
 }
 
 InputReplay::InputReplay(std::vector<InputSample> samples, const VehicleParams<double>& nominal,

@@ -45,6 +45,10 @@ struct Metrics {
   double min_rotor_speed = 0.0;          // [rad/s], likewise
   long control_steps = 0;
   long window_steps = 0;                 // control steps inside the window
+  // Why the window errors were not measured (no control step inside the window: the window
+  // lies outside the run, or the run diverged before it); "" when they were. Tables print
+  // "not measured" and metrics.json gives the reason, never NaN.
+  std::string not_measured;
   Divergence divergence;
   // Fault estimation (present when has_fault_estimate).
   bool has_fault_estimate = false;

@@ -15,6 +15,8 @@ nlohmann::json to_json(const Metrics& m) {
   j["controller"] = m.controller;
   j["plant"] = m.plant;
   j["window"] = {m.window[0], m.window[1]};
+  j["measured"] = m.not_measured.empty();
+  if (!m.not_measured.empty()) j["not_measured"] = m.not_measured;
   j["rms_position_error"] = number_or_null(m.rms_position_error);
   j["max_position_error"] = number_or_null(m.max_position_error);
   j["rms_yaw_error"] = number_or_null(m.rms_yaw_error);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -40,6 +41,9 @@ struct SimulationOptions {
   double max_rotor_speed = std::numeric_limits<double>::infinity();
   double min_rotor_speed = 0.0;
   double transient = 2.0;  // [s]: saturation after this counts in saturation_fraction_after_transient
+  // When set (and trace_period > 0), the trace is streamed to this file as it is recorded
+  // (Trace::stream_to) instead of held in memory.
+  std::string trace_file;
 };
 
 struct SimulationResult {
@@ -79,7 +83,8 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
 
   SimulationResult res{Metrics{}, Trace(kFault ? std::vector<std::string>{"f", "f_hat"}
                                                : std::vector<std::string>{})};
-  if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
+  if (per_trace && !opt.trace_file.empty()) res.trace.stream_to(opt.trace_file);
+  else if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
   res.metrics.scenario = sc.name;
   res.metrics.controller = opt.controller_name;
   res.metrics.plant = model::to_string(opt.plant);
@@ -147,6 +152,17 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     }
   }
   acc.finish(res.metrics, x, ref);
+  res.trace.close_stream();
+  if (res.metrics.window_steps == 0) {
+    char why[200];
+    if (res.metrics.divergence.diverged)
+      std::snprintf(why, sizeof why, "the run diverged at t = %.4g s, before the window [%.4g, %.4g] s",
+                    res.metrics.divergence.time, opt.window[0], opt.window[1]);
+    else
+      std::snprintf(why, sizeof why, "the window [%.4g, %.4g] s lies outside the run (0 to %.4g s)", opt.window[0],
+                    opt.window[1], sc.duration);
+    res.metrics.not_measured = why;
+  }
   return res;
 }
 

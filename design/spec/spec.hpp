@@ -91,6 +91,9 @@ struct Spec {
 Spec load_spec_text(const std::string& text, const std::string& file);
 // Reads a file (InputError when unreadable) or, for an empty path, the built-in paper spec.
 Spec load_spec(const std::string& path);
+// "" when the tuning work (budget x draws x steps of the tuning scenarios) is within
+// limits::kMaxTuningSteps; else the reason, naming the limit.
+std::string tuning_work_problem(const Spec& s);
 // The built-in paper spec (examples/paper.yaml, embedded at build time).
 const std::string& builtin_spec_text();
 extern const char* const kBuiltinSpecName;

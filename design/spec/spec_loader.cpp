@@ -2,12 +2,17 @@
 // a "did you mean"), check every value's type and bounds, then build the typed Spec with
 // the table's defaults for what is missing. Errors name the file, the line and the key.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/limits.hpp"
 #include "design/common/setting_names.hpp"
+#include "design/common/text_checks.hpp"
 #include "design/spec/key_table.hpp"
 #include "design/spec/reference_loader.hpp"
 #include "design/spec/spec.hpp"
@@ -19,6 +24,75 @@ namespace rotorforge::spec {
 namespace {
 
 int line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+// yaml-cpp keeps every entry of a map with a repeated key and lookups find the first, so a
+// repeated key would silently lose its second value: refuse it, anywhere in the tree (the
+// observer block included), naming both lines.
+void check_duplicate_keys(const YAML::Node& n, const std::string& path, const std::string& file) {
+  if (n.IsSequence()) {
+    for (const auto& e : n) check_duplicate_keys(e, path + "[]", file);
+  } else if (n.IsMap()) {
+    std::map<std::string, int> seen;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar()) {
+        const std::string key = kv.first.Scalar();
+        const std::string where = path.empty() ? key : path + "." + key;
+        const auto [it, fresh] = seen.emplace(key, line_of(kv.first));
+        if (!fresh)
+          throw InputError(file, line_of(kv.first), where,
+                           "duplicate key `" + key + "` (first given at line " + std::to_string(it->second) +
+                               "); give each key once");
+        check_duplicate_keys(kv.second, where, file);
+      }
+    }
+  }
+}
+
+// Every scenario's integration steps, the sum over the spec and the trace rows, before any
+// run allocates or loops (design/common/limits.hpp). Divisions, not products, so that no
+// intermediate overflows.
+void check_work_limits(const YAML::Node& root, const std::vector<sim::Scenario>& scenarios,
+                       const SimulationSettings& sim, double sample_period, const std::string& file) {
+  const YAML::Node list = root["scenarios"];
+  auto node_of = [&](const std::string& name, const char* key) -> std::pair<YAML::Node, std::string> {
+    if (list && list.IsSequence())
+      for (const auto& item : list)
+        if (item["name"] && item["name"].Scalar() == name && item[key]) return {item[key], std::string("scenarios[].") + key};
+    YAML::Node n = root["simulation"] ? root["simulation"]["step"] : YAML::Node();
+    return {n ? n : root, "simulation.step"};
+  };
+  auto text = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", x);
+    return std::string(b);
+  };
+  double total = 0;
+  const double per_row = std::max(sim.trace_period, sample_period);
+  for (const sim::Scenario& sc : scenarios) {
+    const double steps = sc.duration / sim.step;
+    if (!(steps <= limits::kMaxStepsPerRun)) {
+      const auto [n, field] = node_of(sc.name, "duration");
+      throw InputError(file, line_of(n), field,
+                       "scenario `" + sc.name + "` needs " + text(steps) + " integration steps (duration " +
+                           text(sc.duration) + " s / simulation.step " + text(sim.step) +
+                           " s), more than the limit kMaxStepsPerRun = " + text(limits::kMaxStepsPerRun));
+    }
+    total += steps;
+    if (per_row > 0 && !(sc.duration / per_row <= limits::kMaxTraceRows)) {
+      YAML::Node n = root["simulation"] ? root["simulation"]["trace_period"] : YAML::Node();
+      throw InputError(file, line_of(n ? n : root), "simulation.trace_period",
+                       "scenario `" + sc.name + "` would write " + text(sc.duration / per_row) +
+                           " trace rows, more than the limit kMaxTraceRows = " + text(limits::kMaxTraceRows) +
+                           "; choose a longer trace_period");
+    }
+  }
+  if (!(total <= limits::kMaxStepsPerSpec)) {
+    const YAML::Node n = list ? list : root;
+    throw InputError(file, line_of(n), list ? "scenarios" : "simulation.step",
+                     "the scenarios need " + text(total) + " integration steps in all, more than the limit "
+                     "kMaxStepsPerSpec = " + text(limits::kMaxStepsPerSpec));
+  }
+}
 
 class Loader {
  public:
@@ -189,7 +263,11 @@ void build_scenario(const Loader& L, const YAML::Node& item, const Spec& spec, s
   auto has = [&](const std::string& rel) { YAML::Node n = L.lookup(item, rel); return n && !n.IsNull(); };
   auto num = [&](const std::string& rel) { return L.lookup(item, rel).as<double>(); };
   s.name = item["name"].as<std::string>();
-  if (has("description")) s.description = item["description"].as<std::string>();
+  if (const std::string p = name_problem(s.name); !p.empty()) L.fail(item["name"], P + "name", p);
+  if (has("description")) {
+    s.description = item["description"].as<std::string>();
+    if (const std::string p = text_problem(s.description); !p.empty()) L.fail(item["description"], P + "description", p);
+  }
   if (has("duration")) s.duration = num("duration");
   if (has("initial_state"))
     for (int i = 0; i < kStateSize; ++i) s.initial_state[i] = item["initial_state"][i].as<double>();
@@ -285,13 +363,34 @@ ControllerConfig<double> Spec::controller_config(AttitudeLaw law, bool control_f
 }
 
 Spec load_spec_text(const std::string& text, const std::string& file) {
+  if (text.size() > limits::kMaxSpecBytes)
+    throw InputError(file, 0, "SPEC", "the spec has " + std::to_string(text.size()) +
+                                          " bytes, more than the limit kMaxSpecBytes = " +
+                                          std::to_string(limits::kMaxSpecBytes >> 20) + " MiB");
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    // A spec is one document: a second one (after `---`) would be ignored.
+    if (docs.size() > 1) {
+      int line = line_of(docs[1]);
+      for (std::size_t at = 0, l = 1; at < text.size(); ++l) {
+        const std::size_t end = text.find('\n', at);
+        const std::string row = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+        if (l > 1 && row.rfind("---", 0) == 0) {
+          line = static_cast<int>(l);
+          break;
+        }
+        if (end == std::string::npos) break;
+        at = end + 1;
+      }
+      throw InputError(file, line, "(syntax)", "a second YAML document; a spec is one document (remove the `---`)");
+    }
+    if (!docs.empty()) root = docs.front();
   } catch (const YAML::ParserException& e) {
     throw InputError(file, e.mark.line + 1, "(syntax)", "malformed YAML: " + e.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  check_duplicate_keys(root, "", file);
   Loader L(root, file);
   L.validate_map(root, "");
 
@@ -315,10 +414,10 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   SimulationSettings& sim = s.simulation;
   sim.duration = L.number("simulation.duration");
   sim.step = L.number("simulation.step");
-  // A run of more than 1e8 RK4 steps would never finish (and overflows the step count).
-  if (sim.duration / sim.step > 1e8)
+  // A run of more than kMaxStepsPerRun RK4 steps would not finish (and overflows the step count).
+  if (!(sim.duration / sim.step <= limits::kMaxStepsPerRun))
     L.fail(L.lookup(root, "simulation.step"), "simulation.step",
-           "too small for the duration: more than 1e8 integration steps");
+           "too small for the duration: more than kMaxStepsPerRun = 1e8 integration steps");
   double init[12];
   L.numbers("simulation.initial_state", init);
   for (int i = 0; i < 12; ++i) sim.initial_state[i] = init[i];
@@ -399,6 +498,8 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
     }
   }
 
+  check_work_limits(root, s.scenarios, sim, c.sample_period, file);
+
   TuningSettings& t = s.tuning;
   t.global_algorithm = L.text("tuning.global_algorithm");
   t.local_algorithm = L.text("tuning.local_algorithm");
@@ -438,6 +539,11 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   t.peak_tilt_limit = L.number("tuning.peak_tilt_limit");
   t.peak_rotor_speed_limit = L.number("tuning.peak_rotor_speed_limit");
   if (const YAML::Node tn = root["tuning"]) t.line = line_of(tn);
+  {
+    const YAML::Node b = L.lookup(root, "tuning.budget");
+    if (const std::string why = tuning_work_problem(s); !why.empty())
+      throw InputError(file, b && !b.IsNull() ? line_of(b) : t.line, "tuning.budget", why);
+  }
 
   s.codegen.name_space = L.text("codegen.namespace");
   s.codegen.scalar = L.text("codegen.scalar");
@@ -451,18 +557,36 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   return s;
 }
 
+std::string tuning_work_problem(const Spec& s) {
+  double steps = 0;
+  for (const std::string& n : s.tuning.scenarios)
+    if (const sim::Scenario* sc = sim::find_scenario(s.scenarios, n)) steps += sc->duration / s.simulation.step;
+  const double work = static_cast<double>(s.tuning.budget) * (1.0 + s.tuning.monte_carlo) * steps;
+  if (work <= limits::kMaxTuningSteps) return "";
+  char b[240];
+  std::snprintf(b, sizeof b,
+                "%ld evaluations x %d draws x %.4g steps of the tuning scenarios = %.4g integration steps, more than "
+                "the limit kMaxTuningSteps = %.4g",
+                s.tuning.budget, 1 + s.tuning.monte_carlo, steps, work, limits::kMaxTuningSteps);
+  return b;
+}
+
 const char* const kBuiltinSpecName = "<built-in paper spec>";
 
 Spec load_spec(const std::string& path) {
   if (path.empty()) return load_spec_text(builtin_spec_text(), kBuiltinSpecName);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "SPEC", "is a folder, not a spec file");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, "SPEC", "cannot open the spec for reading");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  if (f.bad()) throw InputError(path, 0, "SPEC", "cannot read the spec");
-  return load_spec_text(ss.str(), path);
+  std::string text;
+  try {
+    text = read_bounded(path, limits::kMaxSpecBytes, "SPEC", "kMaxSpecBytes");
+  } catch (const InputError& e) {
+    // The spec's own wording for the commonest case.
+    if (std::string(e.what()).find("cannot open") != std::string::npos)
+      throw InputError(path, 0, "SPEC", "cannot open the spec for reading");
+    throw;
+  }
+  return load_spec_text(text, path);
 }
 
 }  // namespace rotorforge::spec

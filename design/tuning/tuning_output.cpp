@@ -61,6 +61,8 @@ nlohmann::json gains_block(const ControllerGains<double>& g) {
           {"k", {g.k[0], g.k[1], g.k[2]}},
           {"rho", {g.rho[0], g.rho[1], g.rho[2], g.rho[3], g.rho[4], g.rho[5]}},
           {"k_bs", {g.k_bs[0], g.k_bs[1], g.k_bs[2]}},
+          {"eta", {g.eta[0], g.eta[1], g.eta[2]}},
+          {"integral", {g.integral[0], g.integral[1], g.integral[2]}},
           {"boundary_layer", g.boundary_layer},
           {"command_filter", {{"frequency", g.filter_frequency}}}};
 }
