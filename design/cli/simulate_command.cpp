@@ -2,6 +2,7 @@
 //                            [--inputs U.csv] [--plant design|rigid_body] -o DIR
 // writes DIR/trace.csv and DIR/metrics.json. A run that diverged is still a success
 // (exit 0): metrics.json says so.
+#include <cstdio>
 #include <iostream>
 
 #include "design/cli/commands.hpp"
@@ -47,10 +48,12 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
     // A window no control step reaches would give no errors at all: bad input here, where
     // the one run is the whole answer (tables of many runs say "not measured" instead).
     if (!(s.simulation.window[0] < sc.duration))
-      throw InputError(s.file, 0, "simulation.window",
-                       "the window [" + std::to_string(s.simulation.window[0]) + ", " +
-                           std::to_string(s.simulation.window[1]) + "] s starts after the end of scenario `" + sc.name +
-                           "` (" + std::to_string(sc.duration) + " s): nothing would be measured");
+    {
+      char why[240];
+      std::snprintf(why, sizeof why, "the window [%g, %g] s starts after the end of scenario `%s` (%g s): nothing "
+                    "would be measured", s.simulation.window[0], s.simulation.window[1], sc.name.c_str(), sc.duration);
+      throw InputError(s.file, 0, "simulation.window", why);
+    }
     OutputDir out(o->out);
     ro.trace_file = out.staged_path("trace.csv").string();  // streamed, never held whole
     const sim::SimulationResult r = run_with_observer(s, sc, ro, o->observer_law);

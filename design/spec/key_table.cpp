@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "design/common/did_you_mean.hpp"
+#include "design/common/limits.hpp"
+#include "design/common/text_checks.hpp"
 #include "runtime/gains.hpp"
 
 namespace rotorforge::spec {
@@ -191,9 +193,9 @@ std::vector<KeyInfo> make_table() {
 
   // scenarios: user-defined runs, added to (or replacing) the built-in ones.
   t.push_back(block("scenarios", "Additional scenarios, each a map of the keys below", T::kList));
-  t.push_back(str("scenarios[].name", "", "", "Name used with --scenario (required)"));
+  t.push_back(str("scenarios[].name", "", "", "Name used with --scenario (required); [A-Za-z0-9_.+-], it becomes part of file names"));
   t.push_back(str("scenarios[].base", "", "", "Built-in scenario to start from (its values are the defaults)"));
-  t.push_back(str("scenarios[].description", "", "", "One line shown in reports"));
+  t.push_back(str("scenarios[].description", "", "", "One line shown in reports (no control characters)"));
   t.push_back(num("scenarios[].duration", "20.0", 0, 1e5, true, "s", "Length of the run"));
   t.push_back(list("scenarios[].initial_state", "[0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]", 12, -1e6, 1e6, false, "SI", "Initial state, order of eq. (8)"));
   add_reference_keys(t);
@@ -353,6 +355,29 @@ std::string reference_markdown() {
     out += "| `" + k.path + "` | " + type_name(k) + " | " + (k.default_yaml.empty() ? "" : "`" + k.default_yaml + "`") +
            " | " + bounds_text(k) + " | " + k.unit + " | " + k.meaning + " | " + tune + " |\n";
   }
+  // The limits beyond the keys' own bounds (design/common/limits.hpp, text_checks.hpp); each
+  // error names its constant (docs/bad-input.md, class 3).
+  char buf[1600];
+  std::snprintf(buf, sizeof buf,
+                "\n## Limits\n\n"
+                "Checked before the work they bound; the error names the constant (exit 2).\n\n"
+                "| constant | limit | what it bounds |\n| --- | --- | --- |\n"
+                "| `kMaxSpecBytes` | %zu bytes (%zu MiB) | a spec file; at most this + 1 bytes are read (a device or FIFO never reads forever) |\n"
+                "| `kMaxDesignJsonBytes` | %zu bytes (%zu MiB) | design.json, gains.json (`--gains`), observer.json (`lmi --check`) |\n"
+                "| `kMaxCsvBytes` | %zu bytes (%zu MiB) | `--inputs`, waypoint and sample CSVs |\n"
+                "| `kMaxStepsPerRun` | %g | integration steps of one run: duration / `simulation.step`, every scenario |\n"
+                "| `kMaxStepsPerSpec` | %g | integration steps of all scenarios of a spec together |\n"
+                "| `kMaxTraceRows` | %g | rows of one trace: duration / max(`simulation.trace_period`, `controller.sample_period`) |\n"
+                "| `kMaxTuningSteps` | %g | `tuning.budget` (or `--budget`) x (1 + `tuning.monte_carlo`) x the steps of the tuning scenarios |\n"
+                "| `kMaxObserverStates` | %d | states of the observer's A (the LMI (51) grows like n^2 unknowns) |\n"
+                "| `kMaxNameLength` | %zu | a scenario name: [A-Za-z0-9_.+-], starting with a letter or digit, no `..` (it becomes a file name) |\n"
+                "| `kMaxDescriptionLength` | %zu | a scenario description: one line, no control character |\n"
+                "| `tuning.budget` | %g | also the upper bound of `--budget` |\n",
+                limits::kMaxSpecBytes, limits::kMaxSpecBytes >> 20, limits::kMaxDesignJsonBytes,
+                limits::kMaxDesignJsonBytes >> 20, limits::kMaxCsvBytes, limits::kMaxCsvBytes >> 20, limits::kMaxStepsPerRun,
+                limits::kMaxStepsPerSpec, limits::kMaxTraceRows, limits::kMaxTuningSteps, limits::kMaxObserverStates,
+                kMaxNameLength, kMaxDescriptionLength, find_key("tuning.budget")->max);
+  out += buf;
   return out;
 }
 

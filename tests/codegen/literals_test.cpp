@@ -38,15 +38,28 @@ TEST(Literals, DoublesParseBackToTheSameBits) {
 TEST(Literals, FloatsParseBackToTheNearestFloat) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
-  std::uniform_int_distribution<int> exponent(-40, 38);
+  // Normal floats only: a non-zero value below FLT_MIN is refused (next test).
+  std::uniform_int_distribution<int> exponent(-37, 38);
   for (int i = 0; i < 2000; ++i) {
     const double x = mantissa(rng) * std::pow(10.0, exponent(rng));
+    if (std::fabs(x) < 1.2e-38) continue;
     const std::string lit = float_literal(x);
     ASSERT_EQ(lit.back(), 'f') << lit;
     const float back = std::strtof(lit.c_str(), nullptr);
     const float nearest = static_cast<float>(x);
     EXPECT_EQ(std::memcmp(&back, &nearest, sizeof back), 0) << x << " -> " << lit;
   }
+}
+
+// GIVEN non-zero values that float rounds to 0 or to a subnormal WHEN written as float THEN
+// refused (a zero thrust coefficient or sample period would change the law silently); zero
+// itself and the smallest normal float are fine.
+TEST(Literals, FloatUnderflowIsRefused) {
+  for (double x : {1e-50, -1e-50, 1e-39, -3e-39, 1e-45, 1e-300, 5e-324})
+    EXPECT_THROW((void)float_literal(x), std::invalid_argument) << x;
+  EXPECT_EQ(float_literal(0.0), "0.0f");
+  EXPECT_NO_THROW((void)float_literal(1.17549435e-38));
+  EXPECT_NO_THROW((void)double_literal(1e-300));
 }
 
 TEST(Literals, IntegralValuesStillPrintAsFloatingLiterals) {

@@ -8,6 +8,7 @@ add_executable(rotorforge_lmi_tests
   observer_yaml_test.cpp
   lmi_command_test.cpp
   ${PROJECT_SOURCE_DIR}/design/cli/lmi_command.cpp
+  ${PROJECT_SOURCE_DIR}/design/cli/lmi_heartbeat.cpp
 )
 target_link_libraries(rotorforge_lmi_tests PRIVATE rotorforge_lmi GTest::gtest_main)
 target_compile_options(rotorforge_lmi_tests PRIVATE ${ROTORFORGE_WARNINGS})

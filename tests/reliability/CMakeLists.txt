@@ -18,7 +18,7 @@ gtest_discover_tests(reliability_property_tests PROPERTIES TIMEOUT 120)
 # The rotorforge executable as a user runs it: bad input (docs/bad-input.md), determinism,
 # divergence reporting.
 add_executable(reliability_cli_tests bad_input_cases.cpp bad_input_test.cpp determinism_test.cpp
-                                     divergence_report_test.cpp)
+                                     divergence_report_test.cpp hardening_cli_test.cpp output_signals_test.cpp)
 target_link_libraries(reliability_cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(reliability_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(reliability_cli_tests PRIVATE ${ROTORFORGE_WARNINGS})
@@ -26,6 +26,15 @@ target_compile_definitions(reliability_cli_tests PRIVATE ROTORFORGE_EXE="$<TARGE
                                                          ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reliability_cli_tests rotorforge)
 gtest_discover_tests(reliability_cli_tests PROPERTIES TIMEOUT 300)
+
+# OutputDir as a unit: unique staging, the lock, an all-or-nothing commit (class 4); what spec
+# text may become in generated files (classes 1 and 2).
+add_executable(reliability_output_dir_tests output_dir_test.cpp text_checks_test.cpp)
+target_link_libraries(reliability_output_dir_tests PRIVATE rotorforge_common rotorforge_report GTest::gtest_main)
+target_include_directories(reliability_output_dir_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(reliability_output_dir_tests PRIVATE ${ROTORFORGE_WARNINGS})
+target_compile_definitions(reliability_output_dir_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>")
+gtest_discover_tests(reliability_output_dir_tests PROPERTIES TIMEOUT 60)
 
 # The parsers on the fuzz corpora, the fuzzers' findings (regressions/) and hostile inputs.
 add_executable(reliability_parser_tests parser_contract_test.cpp)

@@ -51,6 +51,28 @@ void edited_design_gain_size(const fs::path& dir) {
 
 void spec_folder(const fs::path& dir) { fs::create_directories(dir / "specdir"); }
 
+// Files one byte beyond the size limits (sparse: no disk is used).
+void sparse_file(const fs::path& p, std::uintmax_t bytes) {
+  std::ofstream(p) << "";
+  fs::resize_file(p, bytes);
+}
+void big_spec(const fs::path& dir) { sparse_file(dir / "big.yaml", (1u << 20) + 1); }
+void big_csv(const fs::path& dir) { sparse_file(dir / "big.csv", (64u << 20) + 1); }
+
+// A custom observer of n states (A = -I, C = I), beyond kMaxObserverStates for n > 16.
+std::string large_observer(int n) {
+  auto m = [&](int rows, int cols) {
+    std::string s = "[";
+    for (int i = 0; i < rows; ++i) {
+      s += i ? ", [" : "[";
+      for (int j = 0; j < cols; ++j) s += std::string(j ? ", " : "") + (i == j ? "-1" : "0");
+      s += "]";
+    }
+    return s + "]";
+  };
+  return "observer:\n  model: custom\n  A: " + m(n, n) + "\n  B: " + m(n, 1) + "\n  C: " + m(n, n) + "\n  E: " + m(n, 1) + "\n";
+}
+
 // A spec whose only tuning scenario diverges for every gain in the bounds, quickly.
 const char* kUnstableTuning = R"(simulation:
   duration: 2.0
@@ -259,6 +281,55 @@ std::vector<BadInputCase> make_cases() {
       {"HeaderNameWithPath", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  header: ../escape.hpp\n"), 2,
        {"bad.yaml: codegen.header", "path separator"}, "generate"},
       {"NamespaceOptionInvalid", "generate --namespace 9lives -o {out}", {}, 2, {"--namespace", "not a C++ identifier"}, "generate"},
+      // --- hardening: generated text, paths, limits, generated code, silent acceptance --------
+      {"ScenarioNameWithNewline", sim, spec("scenarios:\n  - name: \"a\\nsystem \\\"touch x\\\"\"\n    base: paper-I\n"), 2,
+       {"bad.yaml:2: scenarios[].name", "outside [A-Za-z0-9_.+-]"}},
+      {"DescriptionWithControlCharacter", sim,
+       spec("scenarios:\n  - name: s\n    base: paper-I\n    description: \"one\\rtwo\"\n"), 2,
+       {"bad.yaml:4: scenarios[].description", "control character"}},
+      {"ScenarioNameIsAPath", "compare {dir}/bad.yaml --scenario paper-I -o {out}",
+       spec("scenarios:\n  - name: ../../victim\n    base: paper-I\n"), 2, {"bad.yaml:2: scenarios[].name", "`../../victim`"}},
+      {"ScenarioTooManySteps", sim,
+       spec("simulation:\n  step: 0.0001\nscenarios:\n  - name: long\n    base: paper-I\n    duration: 100000\n"), 2,
+       {"bad.yaml:6: scenarios[].duration", "kMaxStepsPerRun"}},
+      {"SpecTooManyStepsInAll", sim,
+       spec("simulation:\n  trace_period: 0.1\nscenarios:\n" + [] {
+         std::string y;
+         for (int i = 0; i < 5; ++i) y += "  - name: s" + std::to_string(i) + "\n    base: paper-I\n    duration: 90000\n";
+         return y;
+       }()),
+       2, {"bad.yaml:4: scenarios", "kMaxStepsPerSpec"}},
+      {"TraceTooManyRows", sim,
+       spec("simulation:\n  trace_period: 0.001\nscenarios:\n  - name: long\n    base: paper-I\n    duration: 99000\n"), 2,
+       {"bad.yaml:2: simulation.trace_period", "kMaxTraceRows"}},
+      {"TuningWorkTooLarge", tune, spec("tuning:\n  budget: 10000000\n  monte_carlo: 100\n"), 2,
+       {"bad.yaml:2: tuning.budget", "kMaxTuningSteps"}},
+      {"BudgetOptionTooLarge", "-q tune --budget 20000000 -o {out}", {}, 2, {"--budget", "limit of tuning.budget"}},
+      {"SpecTooLarge", "simulate {dir}/big.yaml -o {out}", {}, 2, {"big.yaml: SPEC", "kMaxSpecBytes"}, "", big_spec},
+      {"SpecIsDevZero", "simulate /dev/zero -o {out}", {}, 2, {"/dev/zero: SPEC", "kMaxSpecBytes"}},
+      {"InputsCsvTooLarge", "simulate --controller openloop --inputs {dir}/big.csv -o {out}", {}, 2,
+       {"big.csv: --inputs", "kMaxCsvBytes"}, "", big_csv},
+      {"ObserverTooManyStates", "lmi {dir}/bad.yaml -o {out}", spec(large_observer(17)), 2,
+       {"bad.yaml:3: observer.A", "kMaxObserverStates"}, "lmi"},
+      {"NamespaceIsAMacro", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  namespace: M_PI\n"), 2,
+       {"bad.yaml: codegen.namespace", "`M_PI` is a macro"}, "generate"},
+      {"NamespaceReserved", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  namespace: _Upper\n"), 2,
+       {"bad.yaml: codegen.namespace", "reserved"}, "generate"},
+      {"FloatUnderflow", "generate {dir}/bad.yaml -o {out}",
+       spec("vehicle:\n  thrust_coefficient: 1e-50\ncodegen:\n  scalar: float\n"), 2,
+       {"bad.yaml: vehicle.thrust_coefficient", "1e-50 underflows float"}, "generate"},
+      {"DuplicateYamlKey", sim, spec("vehicle:\n  mass: 2\n  mass: 3\n"), 2,
+       {"bad.yaml:3: vehicle.mass", "duplicate key `mass` (first given at line 2)"}},
+      {"SecondYamlDocument", sim, spec("vehicle:\n  mass: 2\n---\nvehicle:\n  mass: 3\n"), 2,
+       {"bad.yaml:3: (syntax)", "second YAML document"}},
+      {"GainsJsonUnknownKey", "simulate --gains {dir}/gains.json -o {out}",
+       gains("{\"controller\": {\"rh0\": [1, 1, 1, 1, 1, 1]}}"), 2, {"gains.json: controller.rh0", "did you mean `rho`"}},
+      {"GainsJsonIsADesign", "simulate --gains {dir}/gains.json -o {out}",
+       gains("{\"format\": \"rotorforge-design\", \"controller\": {\"gains\": {}}}"), 2,
+       {"gains.json: format", "would go unused"}},
+      {"WindowAfterTheRun", "simulate {dir}/bad.yaml --scenario s -o {out}",
+       spec("scenarios:\n  - name: s\n    base: paper-I\n    duration: 1\n"), 2,
+       {"bad.yaml: simulation.window", "nothing would be measured"}},
   };
   return c;
 }

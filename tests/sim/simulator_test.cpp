@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
 #include <cmath>
 
 #include "design/sim/input_replay.hpp"
@@ -69,6 +75,29 @@ TEST(Simulator, IsDeterministicForASeedAndDiffersAcrossSeeds) {
   const SimulationResult rc = simulate(s, paper_vehicle<double>(), c, o);
   EXPECT_EQ(ra.trace.to_csv(), rb.trace.to_csv());
   EXPECT_NE(ra.trace.to_csv(), rc.trace.to_csv());
+}
+
+// GIVEN the same run recorded in memory and streamed to a file WHEN compared THEN the file
+// holds exactly the CSV of the in-memory trace, and the streamed trace holds no rows in
+// memory (a long run's trace costs disk, not memory).
+TEST(Simulator, AStreamedTraceIsTheSameCsvAndHoldsNothingInMemory) {
+  Scenario s = hover_scenario(3.0);
+  s.noise.enabled = true;
+  SimulationOptions o;
+  HoverController a, b;
+  const SimulationResult held = simulate(s, paper_vehicle<double>(), a, o);
+  const std::string path = ::testing::TempDir() + "streamed_trace_" + std::to_string(::getpid()) + ".csv";
+  std::remove(path.c_str());
+  o.trace_file = path;
+  const SimulationResult streamed = simulate(s, paper_vehicle<double>(), b, o);
+  EXPECT_TRUE(streamed.trace.streamed() == false);  // closed at the end of the run
+  EXPECT_EQ(streamed.trace.rows(), held.trace.rows());
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  EXPECT_EQ(ss.str(), held.trace.to_csv());
+  EXPECT_EQ(streamed.trace.to_csv().find('\n') + 1, streamed.trace.to_csv().size()) << "only the header is in memory";
+  std::remove(path.c_str());
 }
 
 TEST(Simulator, OpenLoopReplayOfHoverStaysPut) {
