@@ -168,19 +168,19 @@ TEST(ResourceLimits, OversizedAndEndlessInputsAreRefusedNamingTheLimit) {
     fs::resize_file(p, static_cast<std::uintmax_t>(bytes));
     return p.string();
   };
-  const std::string big_spec = sparse("big.yaml", (1L << 20) + 1);
-  const std::string big_csv = sparse("U.csv", (64L << 20) + 1);
-  const std::string big_json = sparse("design.json", (16L << 20) + 1);
+  const std::string oversized_spec = sparse("big.yaml", (1L << 20) + 1);
+  const std::string oversized_csv = sparse("U.csv", (64L << 20) + 1);
+  const std::string oversized_json = sparse("design.json", (16L << 20) + 1);
   const std::string fifo = (d.path() / "fifo.yaml").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   struct Variant { std::string cmd, limit; };
   const std::vector<Variant> v = {
-      {"simulate " + big_spec, "kMaxSpecBytes"},
+      {"simulate " + oversized_spec, "kMaxSpecBytes"},
       {"simulate /dev/zero", "kMaxSpecBytes"},
       {"spec --check /dev/zero", "kMaxSpecBytes"},
-      {"simulate --controller openloop --inputs " + big_csv, "kMaxCsvBytes"},
+      {"simulate --controller openloop --inputs " + oversized_csv, "kMaxCsvBytes"},
       {"simulate --controller openloop --inputs /dev/zero", "kMaxCsvBytes"},
-      {"generate " + big_json, "kMaxDesignJsonBytes"},
+      {"generate " + oversized_json, "kMaxDesignJsonBytes"},
       {"simulate --gains /dev/zero", "kMaxDesignJsonBytes"},
       {"simulate " + fifo, "kMaxSpecBytes"}};
   for (const Variant& x : v) {

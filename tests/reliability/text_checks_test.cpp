@@ -21,14 +21,14 @@ std::string random_text(std::mt19937& rng, const std::string& alphabet, std::siz
   return s;
 }
 
-const std::string kHostile = std::string("abcXYZ019_.+-/\\ `'\"$@!|*[]()<>#&;:\n\r\t\x1b\x7f", 46) + std::string(1, '\0');
+const std::string kHostileText = std::string("abcXYZ019_.+-/\\ `'\"$@!|*[]()<>#&;:\n\r\t\x1b\x7f", 46) + std::string(1, '\0');
 
 TEST(TextChecks, NamesAreExactlyThePlainFileNameSubset) {
   std::mt19937 rng(7);
   const std::regex ok(R"([A-Za-z0-9][A-Za-z0-9_.+-]{0,63})");
   int accepted = 0;
   for (int i = 0; i < 20000; ++i) {
-    const std::string s = random_text(rng, i % 2 ? "abZ09_.+-" : kHostile, 12);
+    const std::string s = random_text(rng, i % 2 ? "abZ09_.+-" : kHostileText, 12);
     const bool valid = std::regex_match(s, ok) && s.find("..") == std::string::npos;
     EXPECT_EQ(name_problem(s).empty(), valid) << '`' << s << '`';
     if (valid) {
@@ -51,7 +51,7 @@ TEST(TextChecks, DescriptionsRefuseEveryControlCharacter) {
 TEST(TextChecks, GnuplotStringsNeverEndTheLineTheyAreOn) {
   std::mt19937 rng(11);
   for (int i = 0; i < 5000; ++i) {
-    const std::string q = report::gp_quote(random_text(rng, kHostile, 40));
+    const std::string q = report::gp_quote(random_text(rng, kHostileText, 40));
     ASSERT_GE(q.size(), 2u);
     EXPECT_EQ(q.front(), '\'');
     EXPECT_EQ(q.back(), '\'');
