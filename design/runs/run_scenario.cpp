@@ -38,6 +38,7 @@ sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptio
   o.min_rotor_speed = spec.controller.min_rotor_speed;
   o.transient = spec.simulation.transient;
   o.motor_time_constant = spec.motor_lag ? spec.vehicle.motor_time_constant : 0.0;
+  if (opt.record_trace) o.trace_file = opt.trace_file;
   return o;
 }
 

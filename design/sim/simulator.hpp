@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -45,6 +46,9 @@ struct SimulationOptions {
   // only; 0: the rotors turn at once at what they are given. The rotors start at the first
   // command's speeds (a vehicle that was already flying).
   double motor_time_constant = 0.0;
+  // When set (and trace_period > 0), the trace is streamed to this file as it is recorded
+  // (Trace::stream_to) instead of held in memory.
+  std::string trace_file;
 };
 
 struct SimulationResult {
@@ -84,7 +88,8 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
 
   SimulationResult res{Metrics{}, Trace(kFault ? std::vector<std::string>{"f", "f_hat"}
                                                : std::vector<std::string>{})};
-  if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
+  if (per_trace && !opt.trace_file.empty()) res.trace.stream_to(opt.trace_file);
+  else if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
   res.metrics.scenario = sc.name;
   res.metrics.controller = opt.controller_name;
   res.metrics.plant = model::to_string(opt.plant);
@@ -167,6 +172,17 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     }
   }
   acc.finish(res.metrics, x, ref);
+  res.trace.close_stream();
+  if (res.metrics.window_steps == 0) {
+    char why[200];
+    if (res.metrics.divergence.diverged)
+      std::snprintf(why, sizeof why, "the run diverged at t = %.4g s, before the window [%.4g, %.4g] s",
+                    res.metrics.divergence.time, opt.window[0], opt.window[1]);
+    else
+      std::snprintf(why, sizeof why, "the window [%.4g, %.4g] s lies outside the run (0 to %.4g s)", opt.window[0],
+                    opt.window[1], sc.duration);
+    res.metrics.not_measured = why;
+  }
   return res;
 }
 
