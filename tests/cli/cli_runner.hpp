@@ -54,6 +54,14 @@ inline bool command_available(const std::string& name) {
 }
 
 // A fresh, empty temporary folder, removed at the end of the test.
+// A spec for a test about something other than the vehicle: the paper's vehicle (no rotor
+// limit, as the key table's defaults were) appended after the spec's own lines, so that their
+// line numbers stay; a spec that has a `vehicle:` block of its own is returned unchanged.
+inline std::string with_paper_vehicle(const std::string& yaml) {
+  if (yaml.rfind("vehicle", 0) == 0 || yaml.find("\nvehicle") != std::string::npos) return yaml;
+  return (yaml == "{}\n" ? std::string() : yaml) + "vehicle: {preset: paper, max_rotor_speed: 0}\n";
+}
+
 class TempDir {
  public:
   TempDir() {

@@ -114,11 +114,8 @@ std::vector<BadInputCase> make_cases() {
   const std::string tune = "-q tune {dir}/bad.yaml -o {out}";
   const std::string openloop = "simulate --controller openloop --inputs {dir}/U.csv -o {out}";
   // Every spec names its vehicle (docs/vehicles.md): a case about something else gets the
-  // paper's vehicle appended, after its own lines so that their numbers stay as shown.
-  auto with_vehicle = [](const std::string& text) {
-    if (text.rfind("vehicle", 0) == 0 || text.find("\nvehicle") != std::string::npos) return text;
-    return (text == "{}\n" ? std::string() : text) + "vehicle: {preset: paper, max_rotor_speed: 0}\n";
-  };
+  // paper's vehicle after its own lines (with_paper_vehicle), so that their numbers stay.
+  auto with_vehicle = [](const std::string& text) { return with_paper_vehicle(text); };
   auto spec = [&](const std::string& text) {
     return std::vector<std::pair<std::string, std::string>>{{"bad.yaml", with_vehicle(text)}};
   };
@@ -340,7 +337,7 @@ std::vector<BadInputCase> make_cases() {
       {"NamespaceReserved", "generate {dir}/bad.yaml -o {out}", spec("codegen:\n  namespace: _Upper\n"), 2,
        {"bad.yaml: codegen.namespace", "reserved"}, "generate"},
       {"FloatUnderflow", "generate {dir}/bad.yaml -o {out}",
-       spec("vehicle:\n  thrust_coefficient: 1e-50\ncodegen:\n  scalar: float\n"), 2,
+       spec("vehicle:\n  preset: paper\n  max_rotor_speed: 0\n  thrust_coefficient: 1e-50\ncodegen:\n  scalar: float\n"), 2,
        {"bad.yaml: vehicle.thrust_coefficient", "1e-50 underflows float"}, "generate"},
       {"DuplicateYamlKey", sim, spec("vehicle:\n  mass: 2\n  mass: 3\n"), 2,
        {"bad.yaml:3: vehicle.mass", "duplicate key `mass` (first given at line 2)"}},

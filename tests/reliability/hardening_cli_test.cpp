@@ -64,7 +64,7 @@ TEST(GeneratedText, ControlCharactersInScenarioNamesAndDescriptionsAreRefusedAtL
                                    ? "scenarios:\n  - name: " + yaml_quoted(text) + "\n    base: paper-I\n    duration: 1\n"
                                    : "scenarios:\n  - name: s\n    base: paper-I\n    duration: 1\n    description: " +
                                          yaml_quoted(text) + "\n";
-      const fs::path spec = d.write("inj" + std::to_string(n++) + ".yaml", body);
+      const fs::path spec = d.write("inj" + std::to_string(n++) + ".yaml", with_paper_vehicle(body));
       for (const std::string& cmd : {std::string("spec --check "), std::string("-q compare --scenario s -o " + d.str() + "/out ")}) {
         const CliResult r = run_cli(cmd + spec.string());
         EXPECT_EQ(r.code, 2) << cmd << " with " << key << " " << yaml_quoted(text) << "\n" << r.err;
@@ -86,7 +86,7 @@ TEST(OutputPaths, ScenarioNamesThatArePathsAreRefusedAndNothingLandsOutsideTheOu
                                           d.str() + "/victim", "x/../../y", "-rf", "x y", "x\\y", "x:y", "x*",
                                           std::string(65, 'n')};
   for (const std::string& name : names) {
-    const fs::path spec = d.write("a/b/s.yaml", "scenarios:\n  - name: " + yaml_quoted(name) + "\n    base: paper-I\n    duration: 1\n");
+    const fs::path spec = d.write("a/b/s.yaml", with_paper_vehicle("scenarios:\n  - name: " + yaml_quoted(name) + "\n    base: paper-I\n    duration: 1\n"));
     const CliResult r = run_cli("-q compare " + spec.string() + " -o " + d.str() + "/a/b/out");
     EXPECT_EQ(r.code, 2) << name << "\n" << r.err;
     EXPECT_NE(r.err.find("scenarios[].name"), std::string::npos) << r.err;
@@ -101,8 +101,8 @@ TEST(OutputPaths, ScenarioNamesThatArePathsAreRefusedAndNothingLandsOutsideTheOu
 TEST(OutputPaths, SymbolicLinksInTheOutputFolderAreReplacedNeverWrittenThrough) {
   TempDir d;
   const fs::path victim = d.write("victim.txt", "precious\n");
-  const fs::path spec = d.write("s.yaml", "scenarios:\n  - name: s\n    base: paper-I\n    duration: 1\n"
-                                          "simulation:\n  window: [0.2, 1.0]\n");
+  const fs::path spec = d.write("s.yaml", with_paper_vehicle("scenarios:\n  - name: s\n    base: paper-I\n    duration: 1\n"
+                                          "simulation:\n  window: [0.2, 1.0]\n"));
   fs::create_directories(d.path() / "out");
   for (const char* f : {"s_bsmc.csv", "s_backstepping.csv", "compare.md", "metrics.json"})
     fs::create_symlink(victim, d.path() / "out" / f);
@@ -138,7 +138,7 @@ TEST(ResourceLimits, StepCountsBeyondTheLimitsAreRefusedBeforeAnyRun) {
   TempDir d;
   int n = 0;
   for (const Variant& x : v) {
-    const fs::path spec = d.write("s" + std::to_string(n++) + ".yaml", x.yaml);
+    const fs::path spec = d.write("s" + std::to_string(n++) + ".yaml", with_paper_vehicle(x.yaml));
     const CliResult r = run_cli("-q simulate " + spec.string() + " -o " + d.str() + "/out");
     EXPECT_EQ(r.code, 2) << x.yaml << r.err;
     EXPECT_NE(r.err.find(x.field), std::string::npos) << x.yaml << r.err;
@@ -213,8 +213,8 @@ TEST(ResourceLimits, ObserverStateCountIsBoundedBeforeTheSolve) {
       }
       return s + "]";
     };
-    const fs::path spec = d.write("o.yaml", "observer:\n  model: custom\n  A: " + rows(n, n, -1) + "\n  B: " + rows(n, 1, 1) +
-                                                "\n  C: " + rows(n, n, 1) + "\n  E: " + rows(n, 1, 1) + "\n");
+    const fs::path spec = d.write("o.yaml", with_paper_vehicle("observer:\n  model: custom\n  A: " + rows(n, n, -1) + "\n  B: " + rows(n, 1, 1) +
+                                                "\n  C: " + rows(n, n, 1) + "\n  E: " + rows(n, 1, 1) + "\n"));
     const CliResult r = run_cli("lmi " + spec.string() + " -o " + d.str() + "/out");
     EXPECT_EQ(r.code, 2) << n << r.err;
     EXPECT_NE(r.err.find("observer.A"), std::string::npos) << r.err;
@@ -231,7 +231,7 @@ TEST(GeneratedCode, NamespacesThatAreMacrosLibraryOrReservedNamesAreRefused) {
                                           "size_t", "uint32_t", "main",  "std",   "sqrt",   "isnan",   "assert",
                                           "_Upper", "_lower",   "a__b",  "__x",   "x__",    "offsetof", "EOF"};
   for (const std::string& ns : names) {
-    const fs::path spec = d.write("n.yaml", "codegen:\n  namespace: \"" + ns + "\"\n");  // quoted: NULL is not null
+    const fs::path spec = d.write("n.yaml", with_paper_vehicle("codegen:\n  namespace: \"" + ns + "\"\n"));  // quoted: NULL is not null
     const CliResult r = run_cli("-q generate " + spec.string() + " -o " + d.str() + "/out");
     EXPECT_EQ(r.code, 2) << ns << r.err;
     EXPECT_NE(r.err.find("codegen.namespace"), std::string::npos) << r.err;
@@ -249,20 +249,20 @@ TEST(GeneratedCode, NumbersThatUnderflowOrOverflowFloatAreRefusedNamingTheValue)
   TempDir d;
   struct Variant { std::string yaml, field, value; };
   const std::vector<Variant> v = {
-      {"vehicle:\n  thrust_coefficient: 1e-50\n", "vehicle.thrust_coefficient", "1e-50"},
-      {"vehicle:\n  drag_torque_coefficient: 1e-40\n", "vehicle.drag_torque_coefficient", "1e-40"},
-      {"vehicle:\n  rotor_inertia: 1e-45\n", "vehicle.rotor_inertia", "1e-45"},
-      {"vehicle:\n  translational_drag: [0, 3e-39, 0]\n", "vehicle.translational_drag[1]", "3e-39"},
+      {"vehicle:\n  preset: paper\n  max_rotor_speed: 0\n  thrust_coefficient: 1e-50\n", "vehicle.thrust_coefficient", "1e-50"},
+      {"vehicle:\n  preset: paper\n  drag_torque_coefficient: 1e-40\n", "vehicle.drag_torque_coefficient", "1e-40"},
+      {"vehicle:\n  preset: paper\n  rotor_inertia: 1e-45\n", "vehicle.rotor_inertia", "1e-45"},
+      {"vehicle:\n  preset: paper\n  translational_drag: [0, 3e-39, 0]\n", "vehicle.translational_drag[1]", "3e-39"},
       {"controller:\n  boundary_layer: 1e-300\n", "controller.boundary_layer", "1e-300"},
   };
   for (const Variant& x : v) {
-    const fs::path spec = d.write("f.yaml", x.yaml + "codegen:\n  scalar: float\n");
+    const fs::path spec = d.write("f.yaml", with_paper_vehicle(x.yaml + "codegen:\n  scalar: float\n"));
     const CliResult r = run_cli("-q generate " + spec.string() + " -o " + d.str() + "/out");
     EXPECT_EQ(r.code, 2) << x.yaml << r.err;
     EXPECT_NE(r.err.find(x.field), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(x.value), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("underflows float"), std::string::npos) << r.err;
-    const fs::path dbl = d.write("g.yaml", x.yaml);
+    const fs::path dbl = d.write("g.yaml", with_paper_vehicle(x.yaml));
     EXPECT_EQ(run_cli("-q generate " + dbl.string() + " -o " + d.str() + "/double").code, 0) << x.yaml;
   }
   EXPECT_FALSE(fs::exists(d.path() / "out"));
@@ -283,7 +283,7 @@ TEST(SilentAcceptance, DuplicateKeysAnywhereAreRefusedWithBothLines) {
       {"tuning: {budget: 3, budget: 4}\n", 1, "tuning.budget"},
   };
   for (const Variant& x : v) {
-    const fs::path spec = d.write("dup.yaml", x.yaml);
+    const fs::path spec = d.write("dup.yaml", with_paper_vehicle(x.yaml));
     const CliResult r = run_cli("spec --check " + spec.string());
     EXPECT_EQ(r.code, 2) << x.yaml << r.err;
     EXPECT_NE(r.err.find("dup.yaml:" + std::to_string(x.line) + ": " + x.field), std::string::npos) << x.yaml << r.err;
@@ -334,9 +334,9 @@ TEST(SilentAcceptance, GainsFilesWithUnusedContentAreRefused) {
 TEST(SilentAcceptance, AWindowOutsideTheRunIsAnErrorOrNotMeasuredNeverNaN) {
   TempDir d;
   for (const char* window : {"[5, 20]", "[3, 4]", "[1.5, 100]"}) {
-    const fs::path spec = d.write("w.yaml", std::string("simulation:\n  window: ") + window +
+    const fs::path spec = d.write("w.yaml", with_paper_vehicle(std::string("simulation:\n  window: ") + window +
                                                 "\nscenarios:\n  - name: s\n    duration: 1\n"
-                                                "    reference: {type: hover, point: [0, 0, 1]}\n");
+                                                "    reference: {type: hover, point: [0, 0, 1]}\n"));
     const CliResult r = run_cli("-q simulate " + spec.string() + " --scenario s -o " + d.str() + "/out");
     EXPECT_EQ(r.code, 2) << window << r.err;
     EXPECT_NE(r.err.find("simulation.window"), std::string::npos) << r.err;

@@ -78,7 +78,7 @@ bool wait_for_staging(const fs::path& dir, pid_t pid, double timeout_s) {
 
 TEST(OutputSignals, SigintAndSigtermAtRandomPointsOfDesignLeaveTheFolderAsItWas) {
   TempDir d;
-  const fs::path spec = d.write("small.yaml", kSmallDesign);
+  const fs::path spec = d.write("small.yaml", with_paper_vehicle(kSmallDesign));
   std::mt19937 rng(std::random_device{}());
   int interrupted = 0;
   for (int sig : {SIGINT, SIGTERM, SIGINT, SIGTERM}) {
@@ -130,8 +130,8 @@ TEST(OutputSignals, SigintAndSigtermAtRandomPointsOfDesignLeaveTheFolderAsItWas)
 TEST(OutputSignals, TwoCommandsWritingOneFolderGiveOneSuccessAndOneClearError) {
   TempDir d;
   // A simulation long enough that the second command starts while the first writes.
-  const fs::path spec = d.write("long.yaml", "scenarios:\n  - name: long\n    duration: 400\n"
-                                             "    reference: {type: hover, point: [0, 0, 1]}\n");
+  const fs::path spec = d.write("long.yaml", with_paper_vehicle("scenarios:\n  - name: long\n    duration: 400\n"
+                                             "    reference: {type: hover, point: [0, 0, 1]}\n"));
   const fs::path out = d.path() / "out";
   const pid_t first = spawn({"-q", "simulate", spec.string(), "--scenario", "long", "-o", out.string()}, d.path() / "first.txt");
   ASSERT_TRUE(wait_for_staging(out, first, 120)) << read_file(d.path() / "first.txt");
