@@ -39,9 +39,16 @@ ObserverDesign observer_design_block(const observer::ObserverDesign& d, double s
   return o;
 }
 
+observer::ObserverProblem observer_problem_of(const spec::Spec& s) {
+  observer::ObserverProblem p =
+      observer::observer_problem_from_yaml(s.observer, s.file, observer::takeoff_drag_over_mass(s.vehicle));
+  p.sample_period = s.controller.sample_period;  // the certificate covers the observer that runs
+  return p;
+}
+
 std::optional<ObserverDesign> observer_from_spec(const spec::Spec& s) {
   if (!s.observer || s.observer.IsNull()) return std::nullopt;
-  const observer::ObserverProblem problem = observer::observer_problem_from_yaml(s.observer, s.file);
+  const observer::ObserverProblem problem = observer_problem_of(s);
   return observer_design_block(observer::design_observer(problem), s.controller.sample_period);
 }
 

@@ -9,6 +9,10 @@
 
 namespace rotorforge::codegen {
 
+// The spec's observer problem: its `observer:` block, the built-in take-off models with d_z/m
+// of the spec's vehicle (58)-(60).
+observer::ObserverProblem observer_problem_of(const spec::Spec& s);
+
 // The LMI layer's design as design.json holds it; the observer runs at sample_period.
 ObserverDesign observer_design_block(const observer::ObserverDesign& d, double sample_period);
 

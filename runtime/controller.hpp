@@ -97,6 +97,10 @@ class Controller {
   // |phi| or |theta| beyond pi/2 minus this margin [rad] sets kStatusSingularAttitude: the
   // Euler-angle kinematics behind (5) and (9) are singular at +-pi/2.
   static constexpr T kSingularAttitudeMargin = T(0.1);
+  // A command with |U_i| above this [rad/s^2 for U1..U3, m/s^2 for U4] is no flight command
+  // (10^5 g of thrust, or the angular acceleration of a rotor at full speed, are well below
+  // it): it is rejected with kStatusCommandRejected, never sent with status 0.
+  static constexpr T kMaxPlausibleInput = T(1e6);
 
   explicit Controller(const ControllerConfig<T>& config) noexcept
       : config_(config), model_(ModelCoefficients<T>::from(config.vehicle)),
@@ -115,8 +119,7 @@ class Controller {
     singular_limit_ = T(1.5707963267948966) - kSingularAttitudeMargin;
 
     // The safe command: zero torque, hover thrust U4 = g.
-    safe_ = Command<T>{{T(0), T(0), T(0), model_.gravity}, {T(0), T(0), T(0), T(0)},
-                       kStatusNonFiniteInput};
+    safe_ = Command<T>{{T(0), T(0), T(0), model_.gravity}, {T(0), T(0), T(0), T(0)}, kStatusOk};
     T requested[4];
     const AllocationResult safe_alloc = mixer_.allocate(safe_.u, requested, safe_.rotor_speed_squared);
     if (safe_alloc.outside) safe_.status |= kStatusRotorSaturated;
@@ -137,7 +140,7 @@ class Controller {
   void set_thrust_fault_estimate(T f_hat) noexcept { fault_estimate_ = f_hat; }
 
   Command<T> update(const T (&x_in)[12], const Reference<T>& r_in) noexcept {
-    if (!inputs_finite(x_in, r_in)) return fail_safe();
+    if (!inputs_finite(x_in, r_in)) return fail_safe(kStatusNonFiniteInput | singular_bit(x_in));
     // Yaws bounded before the trigonometry (reference_bounds.hpp); no copy when in [-pi, pi].
     BoundedInputs<T> bounded;
     const bool copied = bound_inputs(x_in, r_in, bounded);
@@ -178,11 +181,11 @@ class Controller {
     if (d.allocation.yaw_reduced) cmd.status |= kStatusYawReduced;
     if (d.allocation.thrust_adjusted) cmd.status |= kStatusThrustAdjusted;
     if (d.allocation.roll_pitch_reduced) cmd.status |= kStatusRollPitchReduced;
-    if (std::fabs(x[kPhi]) > singular_limit_ || std::fabs(x[kTheta]) > singular_limit_) {
-      cmd.status |= kStatusSingularAttitude;
-    }
-    // Large finite inputs can still overflow on the way; never let that reach the rotors.
-    if (!command_finite(cmd, d.requested_rotor_speed_squared)) return fail_safe();
+    cmd.status |= singular_bit(x);
+    // Large finite inputs can still overflow on the way, or give a finite but absurd command;
+    // neither reaches the rotors, and neither is reported as a non-finite input.
+    if (!command_plausible(cmd, d.requested_rotor_speed_squared))
+      return fail_safe(kStatusCommandRejected | (status & kStatusYawBounded) | singular_bit(x));
 
     // Anti-windup: the integral moves only when the position loop's request was delivered.
     const bool delivered = !d.desired.clamped && !d.allocation.thrust_adjusted &&
@@ -227,17 +230,26 @@ class Controller {
            std::isfinite(r.yaw_acceleration);
   }
 
-  static bool command_finite(const Command<T>& cmd, const T (&requested)[4]) noexcept {
+  // kStatusSingularAttitude when |phi| or |theta| is beyond the margin (false for NaN).
+  std::uint32_t singular_bit(const T (&x)[12]) const noexcept {
+    return std::fabs(x[kPhi]) > singular_limit_ || std::fabs(x[kTheta]) > singular_limit_
+               ? static_cast<std::uint32_t>(kStatusSingularAttitude)
+               : static_cast<std::uint32_t>(kStatusOk);
+  }
+
+  // Finite, and |U_i| within kMaxPlausibleInput (false for NaN: the comparison fails).
+  static bool command_plausible(const Command<T>& cmd, const T (&requested)[4]) noexcept {
     bool ok = true;
     for (int i = 0; i < 4; ++i) {
-      ok = ok && std::isfinite(cmd.u[i]) && std::isfinite(cmd.rotor_speed_squared[i]) &&
+      ok = ok && std::fabs(cmd.u[i]) <= kMaxPlausibleInput && std::isfinite(cmd.rotor_speed_squared[i]) &&
            std::isfinite(requested[i]);
     }
     return ok;
   }
 
-  // Safe hover command; the filters restart from the next finite sample.
-  Command<T> fail_safe() noexcept {
+  // Safe hover command with the given status bits (plus kStatusRotorSaturated when the safe
+  // command itself is outside the rotor limits); the filters restart from the next sample.
+  Command<T> fail_safe(std::uint32_t why) noexcept {
     reset_filters();
     diagnostics_ = ControllerDiagnostics<T>{};
     for (int i = 0; i < 4; ++i) {
@@ -245,7 +257,9 @@ class Controller {
       last_rotor_speed_squared_[i] = safe_.rotor_speed_squared[i];
     }
     diagnostics_.rotor_saturated = (safe_.status & kStatusRotorSaturated) != 0u;
-    return safe_;
+    Command<T> cmd = safe_;
+    cmd.status |= why;
+    return cmd;
   }
 
   ControllerConfig<T> config_;
@@ -270,6 +284,8 @@ class Controller {
 // Out-of-class definition, needed in C++14 when the constant is odr-used.
 template <class T>
 constexpr T Controller<T>::kSingularAttitudeMargin;
+template <class T>
+constexpr T Controller<T>::kMaxPlausibleInput;
 
 }  // namespace rotorforge
 

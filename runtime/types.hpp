@@ -75,7 +75,12 @@ enum StatusBit : std::uint32_t {
   kStatusRollPitchReduced = 1u << 6,
   // A yaw beyond +-2^17 rad (reference or measurement) named no heading: the yaw error was
   // taken as zero (runtime/reference_bounds.hpp).
-  kStatusYawBounded = 1u << 7
+  kStatusYawBounded = 1u << 7,
+  // Every input was finite, but the command the law computed was not (an overflow) or asked
+  // for more than Controller::kMaxPlausibleInput in some U_i: the command is the safe
+  // hover-thrust, zero-torque command and the filters were reset. kStatusNonFiniteInput is
+  // not set; kStatusSingularAttitude and kStatusYawBounded keep their meaning.
+  kStatusCommandRejected = 1u << 8
 };
 
 }  // namespace rotorforge

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "codegen/design_file.hpp"
+#include "codegen/observer_from_spec.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
@@ -98,7 +100,7 @@ void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s) {
 }
 
 runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law) {
-  observer::ObserverProblem p = observer::observer_problem_from_yaml(s.observer, s.file);
+  observer::ObserverProblem p = codegen::observer_problem_of(s);
   if (!observer_law.empty()) p.law = *observer::law_from_name(observer_law);
   if (p.A.rows() != 2 || p.B.cols() != 1 || p.C.rows() != 2 || p.E.cols() != 1)
     throw InputError(s.file, s.observer_line, "observer",
@@ -122,13 +124,42 @@ runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::stri
   return g;
 }
 
+std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file) {
+  const codegen::Design d = codegen::read_design_json(read_text_file(design_file, "--design"), design_file);
+  s.controller.gains = d.gains;
+  s.controller.sample_period = d.sample_period;
+  if (!d.observer) return std::nullopt;
+  const codegen::ObserverDesign& o = *d.observer;
+  if (o.state_size() != 2 || o.input_size() != 1 || o.output_size() != 2 || o.fault_size() != 1)
+    throw InputError(design_file, 0, "observer",
+                     "the fault scenarios fly the take-off observer of (58)-(60): 2 states, 1 input, 2 outputs, 1 "
+                     "fault; this design's observer has other sizes");
+  if (std::fabs(o.sample_period - d.sample_period) > 1e-15 * d.sample_period)
+    throw InputError(design_file, 0, "observer.sample_period", "differs from controller.sample_period");
+  runs::TakeoffObserverGains g;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      g.A[i * 2 + j] = o.A.at(i, j);
+      g.C[i * 2 + j] = o.C.at(i, j);
+      g.L[i * 2 + j] = o.L.at(i, j);
+    }
+    g.B[i] = o.B.at(i, 0);
+    g.E[i] = o.E.at(i, 0);
+    g.gamma_f[i] = o.GammaF.at(0, i);
+  }
+  g.sigma = o.sigma;
+  g.law = o.law == "fast" ? FaultLaw::kFast : FaultLaw::kAdaptive;
+  return g;
+}
+
 sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,
-                                        const runs::RunOptions& ro, const std::string& observer_law) {
+                                        const runs::RunOptions& ro, const std::string& observer_law,
+                                        const runs::TakeoffObserverGains* shipped) {
   if (!observer_law.empty() && observer_law != "adaptive" && observer_law != "fast")
     throw InputError("", 0, "--observer-law", "expected adaptive or fast, got `" + observer_law + "`");
   if (sc.fault.kind == sim::FaultSpec::Kind::kNone || ro.controller == runs::ControllerKind::kOpenLoop)
     return runs::run_scenario(s, sc, ro);
-  const runs::TakeoffObserverGains gains = takeoff_observer(s, observer_law);
+  const runs::TakeoffObserverGains gains = shipped ? *shipped : takeoff_observer(s, observer_law);
   runs::RunOptions with = ro;
   with.observer = &gains;
   return runs::run_scenario(s, sc, with);

@@ -2,6 +2,7 @@
 // --plant option, and running a scenario with the observer when the scenario has a fault.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -38,9 +39,17 @@ void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s);
 // scenarios fly; law overridable ("" = the spec's). NoSolution when the LMI has no answer.
 runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law);
 
+// A design.json flown as shipped (`simulate --design`): its gains and sample period replace
+// the spec's, and its observer, when it has one, is the one the fault scenarios fly, with the
+// very matrices the header bakes in (never designed again). InputError for a malformed file
+// or an observer of other sizes than the take-off observer the fault scenarios fly.
+std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file);
+
 // Runs a scenario; scenarios with a thrust fault fly with the fault observer of the spec's
-// observer block (law overridable by observer_law, "" = the spec's).
+// observer block (law overridable by observer_law, "" = the spec's), or with `shipped` when
+// given (a design's observer).
 sim::SimulationResult run_with_observer(const spec::Spec& s, const sim::Scenario& sc,
-                                        const runs::RunOptions& ro, const std::string& observer_law);
+                                        const runs::RunOptions& ro, const std::string& observer_law,
+                                        const runs::TakeoffObserverGains* shipped = nullptr);
 
 }  // namespace rotorforge::cli

@@ -88,7 +88,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     std::optional<observer::ObserverDesign> obs;
     std::optional<runs::TakeoffObserverGains> takeoff;
     if (s.observer.IsDefined() && !s.observer.IsNull()) {
-      obs = observer::design_observer(observer::observer_problem_from_yaml(s.observer, s.file));
+      obs = observer::design_observer(codegen::observer_problem_of(s));
       rep.observer = &*obs;
       takeoff = takeoff_observer(s, "");
       out.stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");

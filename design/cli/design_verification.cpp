@@ -102,6 +102,7 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
     p.sigma = d.observer->sigma;
     p.law = *observer::law_from_name(d.observer->law);
     p.objective.kind = observer::ObjectiveKind::feasibility;
+    p.sample_period = d.observer->sample_period;  // and the discrete observer the header runs
     observer::ObserverGains gains{to_eigen(d.observer->P), to_eigen(d.observer->Y), to_eigen(d.observer->F),
                                   to_eigen(d.observer->L)};
     const observer::Certificate c = observer::certify(p, gains, 0.0);

@@ -1,5 +1,6 @@
 // rotorforge lmi [SPEC] -o DIR      solve (51) for the spec's observer block: DIR/observer.json
 // rotorforge lmi --check FILE.json  certify given matrices against (51)
+#include "codegen/observer_from_spec.hpp"
 #include "design/cli/commands.hpp"
 #include "design/cli/lmi_command.hpp"
 #include "design/common/errors.hpp"
@@ -27,7 +28,7 @@ void register_lmi(CLI::App& app, GlobalOptions&) {
       const spec::Spec s = spec::load_spec(o->spec);
       if (!s.observer.IsDefined() || s.observer.IsNull())
         throw InputError(s.file, 0, "observer", "the spec has no observer: block to design");
-      code = run_lmi_design(observer::observer_problem_from_yaml(s.observer, s.file), o->out, o->json);
+      code = run_lmi_design(codegen::observer_problem_of(s), o->out, o->json);
     }
     if (code != 0) throw CLI::RuntimeError(code);
   });

@@ -1,5 +1,6 @@
 // rotorforge simulate [SPEC] --scenario NAME --controller bsmc|backstepping|openloop
-//                            [--inputs U.csv] [--plant design|rigid_body] -o DIR
+//                            [--inputs U.csv] [--plant design|rigid_body]
+//                            [--gains gains.json | --design design.json] -o DIR
 // writes DIR/trace.csv and DIR/metrics.json. A run that diverged is still a success
 // (exit 0): metrics.json says so.
 #include <iostream>
@@ -15,7 +16,7 @@ namespace rotorforge::cli {
 
 void register_simulate(CLI::App& app, GlobalOptions& g) {
   struct Options {
-    std::string spec, scenario = "paper-I", controller = "bsmc", inputs, out, plant, gains, observer_law;
+    std::string spec, scenario = "paper-I", controller = "bsmc", inputs, out, plant, gains, observer_law, design;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -28,10 +29,18 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
   c->add_option("--plant", o->plant, "design | rigid_body (default: the spec's plant.model)");
   c->add_option("--gains", o->gains, "gains.json from `rotorforge tune` to use instead of the spec's gains");
   c->add_option("--observer-law", o->observer_law, "adaptive | fast: overrides the spec's observer.law");
+  c->add_option("--design", o->design,
+                "design.json from `rotorforge design`: fly its gains and its observer as shipped");
   c->add_option("-o,--output", o->out, "Output folder")->required();
   c->add_flag("--json", o->json, "Print metrics.json on stdout");
   c->callback([o, &g]() {
+    if (!o->design.empty() && !o->gains.empty())
+      throw InputError("", 0, "--design", "--design carries its own gains; give --design or --gains, not both");
+    if (!o->design.empty() && !o->observer_law.empty())
+      throw InputError("", 0, "--design", "--design carries its own observer; --observer-law cannot change it");
     spec::Spec s = load_spec_with_gains(o->spec, o->gains);
+    std::optional<runs::TakeoffObserverGains> shipped;
+    if (!o->design.empty()) shipped = apply_design_json(s, o->design);
     runs::RunOptions ro;
     ro.controller = runs::parse_controller_kind(o->controller, "--controller");
     ro.plant = o->plant.empty() ? s.plant : parse_plant(o->plant);
@@ -45,7 +54,7 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
     }
     const sim::Scenario& sc = runs::scenario_by_name(s, o->scenario);
     OutputDir out(o->out);
-    const sim::SimulationResult r = run_with_observer(s, sc, ro, o->observer_law);
+    const sim::SimulationResult r = run_with_observer(s, sc, ro, o->observer_law, shipped ? &*shipped : nullptr);
     const nlohmann::json m = sim::to_json(r.metrics);
     out.stage("trace.csv", r.trace.to_csv());
     out.stage("metrics.json", m.dump(2) + "\n");

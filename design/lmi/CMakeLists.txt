@@ -11,6 +11,7 @@ add_library(rotorforge_lmi
   condition.cpp
   structural_checks.cpp
   certificate.cpp
+  discrete_certificate.cpp
   design_lmis.cpp
   design_observer.cpp
   builtin_models.cpp

@@ -32,21 +32,21 @@ Objective default_objective() {
   return o;
 }
 
-ObserverProblem takeoff_problem() {
+ObserverProblem takeoff_problem(double drag_over_mass) {
   Eigen::MatrixXd a(2, 2);
-  a << 0.0, 1.0, 0.0, -kTakeoffDragOverMass;  // (58): dz2/dt = u - (d_z/m) z2, ERRATA 12
+  a << 0.0, 1.0, 0.0, -drag_over_mass;  // (58): dz2/dt = u - (d_z/m) z2, ERRATA 12
   return takeoff_with(a, "takeoff");
 }
 
-ObserverProblem takeoff_printed_problem() {
+ObserverProblem takeoff_printed_problem(double drag_over_mass) {
   Eigen::MatrixXd a(2, 2);
-  a << 0.0, 1.0, -kTakeoffDragOverMass, 0.0;  // (59) as printed
+  a << 0.0, 1.0, -drag_over_mass, 0.0;  // (59) as printed
   return takeoff_with(a, "takeoff-printed");
 }
 
-std::optional<ObserverProblem> builtin_problem(const std::string& model) {
-  if (model == "takeoff") return takeoff_problem();
-  if (model == "takeoff-printed") return takeoff_printed_problem();
+std::optional<ObserverProblem> builtin_problem(const std::string& model, double drag_over_mass) {
+  if (model == "takeoff") return takeoff_problem(drag_over_mass);
+  if (model == "takeoff-printed") return takeoff_printed_problem(drag_over_mass);
   return std::nullopt;
 }
 

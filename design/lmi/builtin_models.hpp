@@ -1,5 +1,6 @@
 // The observer problems built into the tool: the vertical take-off model of Section V-B,
-// eq. (58)-(60), with d_z/m = 0.005 (ERRATA "values the paper leaves out").
+// eq. (58)-(60), with d_z/m of the spec's vehicle (takeoff_drag_over_mass); 0.005 1/s for the
+// paper's vehicle (ERRATA "values the paper leaves out").
 //   takeoff          A = [[0, 1], [0, -d_z/m]]   (ERRATA item 12: drag acts on dz/dt, (58))
 //   takeoff-printed  A = [[0, 1], [-d_z/m, 0]]   (as printed in (59); the gains (61) were
 //                                                computed for it)
@@ -11,10 +12,16 @@
 #include <string>
 
 #include "design/lmi/observer_problem.hpp"
+#include "runtime/vehicle.hpp"
 
 namespace rotorforge::observer {
 
-constexpr double kTakeoffDragOverMass = 0.005;  // d_z / m [1/s]
+constexpr double kTakeoffDragOverMass = 0.005;  // d_z / m [1/s] of the paper's vehicle
+
+// d_z / m [1/s] of a vehicle: the coefficient of (58).
+inline double takeoff_drag_over_mass(const VehicleParams<double>& v) {
+  return v.translational_drag[2] / v.mass;
+}
 
 // Defaults for the built-in models and for the spec's observer block (docs/observer.md
 // explains the choice).
@@ -26,10 +33,11 @@ constexpr double kDefaultDiskRadius = 5.0;           // [rad/s]: poles within 10
 constexpr double kDefaultSectorHalfAngleDeg = 45.0;  // damping ratio >= 0.707
 
 Objective default_objective();
-ObserverProblem takeoff_problem();
-ObserverProblem takeoff_printed_problem();
+ObserverProblem takeoff_problem(double drag_over_mass = kTakeoffDragOverMass);
+ObserverProblem takeoff_printed_problem(double drag_over_mass = kTakeoffDragOverMass);
 // "takeoff" or "takeoff-printed"; nullopt for any other name.
-std::optional<ObserverProblem> builtin_problem(const std::string& model);
+std::optional<ObserverProblem> builtin_problem(const std::string& model,
+                                               double drag_over_mass = kTakeoffDragOverMass);
 
 // The paper's gains (61), computed for the printed A: L and F = [0 1] (with P = I they satisfy
 // (51) exactly: P A + A^T P - L - L^T = -I).

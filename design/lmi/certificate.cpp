@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "design/lmi/discrete_certificate.hpp"
 #include "design/lmi/structural_checks.hpp"
 
 namespace rotorforge::observer {
@@ -204,6 +205,11 @@ Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
             gains.L ? *gains.L : Eigen::MatrixXd(gains.P.ldlt().solve(gains.Y));
         theorem_conditions(problem, gains, L, tol, cert);
         objective_conditions(problem, gains, objective_value, tol, cert);
+        if (problem.sample_period > 0.0) {
+          const DiscreteMargins dm =
+              discrete_conditions(problem, gains.F, L, problem.sample_period, tol.strict, cert.conditions);
+          cert.discrete_spectral_radius = dm.spectral_radius;
+        }
       }
     }
   }

@@ -12,6 +12,8 @@
 //   observer_stable  spectral abscissa of A - L C < 0
 //   objective        decay_rate_lmi, decay_rate_achieved | gain_bound, and for a pole region
 //                    disk_lmi, poles_in_disk, sector_lmi, poles_in_sector
+//   discrete         discrete_error_stable, discrete_lyapunov: the exactly sampled observer at
+//                    problem.sample_period (when > 0), discrete_certificate.hpp
 #pragma once
 
 #include <Eigen/Dense>
@@ -48,6 +50,8 @@ struct Certificate {
   double lyapunov_max_eig = std::numeric_limits<double>::quiet_NaN();   // of (51), absolute
   double equality_residual = std::numeric_limits<double>::quiet_NaN();  // relative to ||P||
   double spectral_abscissa = std::numeric_limits<double>::quiet_NaN();  // of A - L C
+  // of exp(h Ac), the sampled error map (problem.sample_period > 0; discrete_certificate.hpp)
+  double discrete_spectral_radius = std::numeric_limits<double>::quiet_NaN();
 
   const Condition* find(const std::string& name) const;
 };

@@ -121,6 +121,7 @@ ordered_json certificate_to_json(const Certificate& c) {
               {"lyapunov_max_eig", c.lyapunov_max_eig},
               {"equality_residual", c.equality_residual},
               {"spectral_abscissa", c.spectral_abscissa},
+              {"discrete_spectral_radius", c.discrete_spectral_radius},
               {"poles", poles},
               {"conditions", conditions}};
 }
@@ -143,6 +144,7 @@ ordered_json design_to_json(const ObserverDesign& d) {
       {"GammaF", matrix_to_json(d.gamma_f())},
       {"sigma", p.sigma},
       {"law", law_name(p.law)},
+      {"sample_period", p.sample_period},
       {"objective", objective_to_json(p.objective, d.objective_value)},
       {"solver",
        ordered_json{{"name", "CSDP"}, {"solve_seconds", d.solve_seconds}, {"calls", d.solver_calls}}},
@@ -178,6 +180,11 @@ CheckInput check_input_from_json(const json& j, const std::string& file) {
                                      : matrix_from_json(j["Gamma"], file, "Gamma");
   }
   if (j.contains("sigma")) p.sigma = number_from_json(j["sigma"], file, "sigma");
+  if (j.contains("sample_period")) {
+    p.sample_period = number_from_json(j["sample_period"], file, "sample_period");
+    if (!(p.sample_period >= 0.0))
+      throw InputError(file, 0, "sample_period", "must be >= 0 (0: certify the continuous observer only)");
+  }
   if (j.contains("law")) {
     const std::string law = string_from_json(j["law"], file, "law");
     const auto l = law_from_name(law);

@@ -51,6 +51,10 @@ struct ObserverProblem {
   double sigma = 1.0;            // PI law weight of the integral term [1/s]
   Law law = Law::adaptive;
   Objective objective;
+  // The sample period [s] of the discrete observer that runs (runtime/fault_observer.hpp,
+  // exact discretisation); > 0: the certificate covers that discrete system as well
+  // (discrete_certificate.hpp). 0: the continuous conditions only.
+  double sample_period = 0.0;
 };
 
 std::string law_name(Law law);

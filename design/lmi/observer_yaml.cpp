@@ -116,11 +116,11 @@ std::string dims(const Eigen::MatrixXd& m) {
   return std::to_string(m.rows()) + "x" + std::to_string(m.cols());
 }
 
-void read_model(const BlockReader& r, ObserverProblem& p) {
+void read_model(const BlockReader& r, double drag_over_mass, ObserverProblem& p) {
   const bool gives_matrices = r.has("A") || r.has("B") || r.has("C") || r.has("E");
   const std::string model =
       r.has("model") ? r.text("model") : (gives_matrices ? "custom" : "takeoff");
-  if (auto builtin = builtin_problem(model)) {
+  if (auto builtin = builtin_problem(model, drag_over_mass)) {
     p = *builtin;
     for (const char* k : {"A", "B", "C", "E"})
       if (r.has(k))
@@ -249,14 +249,15 @@ const std::vector<SpecKey>& observer_spec_keys() {
   return keys;
 }
 
-ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::string& file) {
-  if (!block || block.IsNull()) return takeoff_problem();
+ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::string& file,
+                                           double drag_over_mass) {
+  if (!block || block.IsNull()) return takeoff_problem(drag_over_mass);
   if (!block.IsMap())
     throw InputError(file, block.Mark().line + 1, "observer", "must be a map of keys");
   const BlockReader r(block, file, "observer.");
   r.reject_unknown(kTopKeys);
   ObserverProblem p;
-  read_model(r, p);
+  read_model(r, drag_over_mass, p);
   read_gains(r, p);
   read_objective(r, file, p);
   return p;

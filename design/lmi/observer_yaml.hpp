@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "design/lmi/builtin_models.hpp"
 #include "design/lmi/observer_problem.hpp"
 
 namespace rotorforge::observer {
@@ -35,7 +36,10 @@ struct SpecKey {
 // Every key of the observer block, in the order of the spec reference.
 const std::vector<SpecKey>& observer_spec_keys();
 
-// block may be null (all defaults: the take-off model with the default objective).
-ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::string& file);
+// block may be null (all defaults: the take-off model with the default objective). The
+// built-in take-off models take d_z/m from the caller: the spec's vehicle
+// (takeoff_drag_over_mass), never a silent paper value (observer_problem_of in codegen).
+ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::string& file,
+                                           double drag_over_mass = kTakeoffDragOverMass);
 
 }  // namespace rotorforge::observer

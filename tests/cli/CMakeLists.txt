@@ -1,4 +1,5 @@
-add_executable(cli_tests cli_test.cpp plots_test.cpp cli_ux_test.cpp report_test.cpp mission_test.cpp)
+add_executable(cli_tests cli_test.cpp plots_test.cpp cli_ux_test.cpp report_test.cpp mission_test.cpp
+  simulate_design_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(cli_tests PRIVATE ${ROTORFORGE_WARNINGS})

@@ -7,6 +7,7 @@ add_executable(rotorforge_lmi_tests
   observer_json_test.cpp
   observer_yaml_test.cpp
   lmi_command_test.cpp
+  discrete_certificate_test.cpp
   ${PROJECT_SOURCE_DIR}/design/cli/lmi_command.cpp
 )
 target_link_libraries(rotorforge_lmi_tests PRIVATE rotorforge_lmi GTest::gtest_main)

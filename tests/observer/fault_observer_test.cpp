@@ -69,17 +69,21 @@ TEST(FaultObserver, FastLawAlsoEstimatesConstantFaults) {
   EXPECT_LT(run.error_before(30.0), 1e-3);
 }
 
-// Two RK4 steps (the first with the measurement held, the second with it extrapolated from
-// two samples) equal the exact maps of the same observer ODE up to the truncation error of a
-// 4th-order step.
-TEST(FaultObserver, StepsMatchTheExactMapsOfTheObserverOde) {
+// Two steps (the first with the measurement held, the second with it extrapolated from two
+// samples) equal the exact maps of the same observer ODE, computed by Eigen's matrix
+// exponential of the augmented system, to rounding: the discretisation is exact, at 1 kHz
+// and at a sample period (50 ms) where one RK4 step would be off by (h lambda)^5 / 5! ~ 1e-3.
+class ExactSteps : public ::testing::TestWithParam<double> {};
+
+TEST_P(ExactSteps, MatchTheExactMapsOfTheObserverOde) {
+  const double dt = GetParam();
   const auto d = takeoff_design(Law::fast);
   TakeoffObserver obs;
-  ASSERT_TRUE(testing::configure_from(obs, d, kDt));
+  ASSERT_TRUE(testing::configure_from(obs, d, dt));
   const double x0[2] = {0.3, -0.2}, f0[1] = {0.7};
   obs.reset(x0, f0);
   // y moves as in the climb: dz/dt = 0.4 m/s, d2z/dt2 = 1.5 m/s^2.
-  const double y0[2] = {0.1, 0.4}, y1[2] = {0.1 + 0.4 * kDt, 0.4 + 1.5 * kDt}, u[1] = {0.5};
+  const double y0[2] = {0.1, 0.4}, y1[2] = {0.1 + 0.4 * dt, 0.4 + 1.5 * dt}, u[1] = {0.5};
   obs.update(y0, u);
   obs.update(y1, u);
   obs.update(y1, u);  // reports the estimate at t_2
@@ -96,7 +100,7 @@ TEST(FaultObserver, StepsMatchTheExactMapsOfTheObserverOde) {
   m.block(0, 4, 2, 2) = lp;
   m.block(2, 4, 1, 2) = ki;
   m.block(3, 6, 3, 3) = Eigen::Matrix3d::Identity();
-  const Eigen::MatrixXd phi = (m * kDt).exp();
+  const Eigen::MatrixXd phi = (m * dt).exp();
   auto step = [&](const Eigen::VectorXd& z, const double* y, const double* slope) {
     Eigen::VectorXd s(9);
     s << z, u[0], y[0], y[1], 0.0, slope[0], slope[1];
@@ -106,15 +110,16 @@ TEST(FaultObserver, StepsMatchTheExactMapsOfTheObserverOde) {
   Eigen::VectorXd z0(3);
   z0 << x0[0], x0[1], f0[0] + (kp * ey0)(0);
   const double no_slope[2] = {0.0, 0.0};
-  const double slope[2] = {(y1[0] - y0[0]) / kDt, (y1[1] - y0[1]) / kDt};
+  const double slope[2] = {(y1[0] - y0[0]) / dt, (y1[1] - y0[1]) / dt};
   const Eigen::VectorXd z2 = step(step(z0, y0, no_slope), y1, slope);
-  // The first omitted Taylor term is (h lambda)^5 / 5! ~ 1e-11 relative for |lambda| < 20.
-  const double bound = 1e-11;
+  const double bound = 1e-13;
   EXPECT_NEAR(obs.state_estimate()[0], z2(0), bound);
   EXPECT_NEAR(obs.state_estimate()[1], z2(1), bound);
   const Eigen::Vector2d ey2 = p.C * z2.head(2) - Eigen::Vector2d(y1[0], y1[1]);
   EXPECT_NEAR(obs.fault_estimate()[0], z2(2) - (kp * ey2)(0), bound * (1.0 + kp.norm()));
 }
+
+INSTANTIATE_TEST_SUITE_P(FaultObserver, ExactSteps, ::testing::Values(1e-3, 5e-2));
 
 TEST(FaultObserver, FirstUpdateReportsTheInitialFaultEstimate) {
   const auto d = takeoff_design(Law::fast);
@@ -156,6 +161,65 @@ TEST(FaultObserver, NonFiniteMeasurementIsIgnored) {
   EXPECT_EQ(obs.state_estimate()[1], x_before);
   obs.update(y, u);
   EXPECT_TRUE(std::isfinite(obs.fault_estimate()[0]));
+}
+
+// Finite but extreme samples (any magnitude up to the largest double, in any pair) never
+// latch the observer: the estimate stays finite and within the fault limit, and once normal
+// samples return it converges again by itself, without reset().
+TEST(FaultObserver, ExtremeSamplesNeverLatchTheObserver) {
+  const auto d = takeoff_design(Law::fast);
+  for (const double magnitude : {1e3, 1e5, 1e7, 1e30, 1e206, 1e300, 1.7e308}) {
+    for (const double sign : {1.0, -1.0}) {
+      TakeoffObserver obs;
+      ASSERT_TRUE(testing::configure_from(obs, d, kDt));
+      const double u[1] = {0.5};
+      double x[2] = {0.0, 0.0};
+      const double fault = 1.0;
+      bool reported = false;
+      // the climb of run_takeoff by Euler steps; two extreme samples at k = 1000, 1001
+      for (int k = 0; k < 20000; ++k) {
+        double y[2] = {x[0], x[1]};
+        if (k == 1000) y[1] = sign * magnitude;
+        if (k == 1001) y[0] = -sign * magnitude;
+        obs.update(y, u);
+        reported = reported || obs.status() != kObserverOk;
+        ASSERT_TRUE(std::isfinite(obs.fault_estimate()[0])) << magnitude << " at " << k;
+        ASSERT_LE(std::abs(obs.fault_estimate()[0]), obs.fault_limit());
+        x[0] += kDt * x[1];
+        x[1] += kDt * (u[0] + fault - 0.005 * x[1]);
+      }
+      EXPECT_NEAR(obs.fault_estimate()[0], fault, 1e-2) << magnitude << " sign " << sign;
+      if (magnitude > obs.sample_limit()) {
+        EXPECT_TRUE(reported) << magnitude;
+      }
+    }
+  }
+}
+
+TEST(FaultObserver, ARunawayStateRestartsTheObserverAndSaysSo) {
+  const auto d = takeoff_design(Law::adaptive);
+  TakeoffObserver obs;
+  ASSERT_TRUE(testing::configure_from(obs, d, kDt));
+  ASSERT_TRUE(obs.set_limits(1e6, 10.0, 5.0));
+  const double u[1] = {0.0};
+  const double y[2] = {8.0, 0.0};  // accepted (below 1e6), the state follows it past 10
+  int restarts_seen = 0;
+  for (int k = 0; k < 5000; ++k) {
+    obs.update(y, u);
+    if (obs.status() & kObserverRestarted) ++restarts_seen;
+    ASSERT_LE(std::abs(obs.state_estimate()[0]), 10.0 + 1e-9);
+  }
+  EXPECT_EQ(restarts_seen, 0);  // 8 m is within the limit
+  const double far[2] = {50.0, 0.0};  // the estimate must follow it past 10: it restarts
+  for (int k = 0; k < 2000; ++k) {
+    obs.update(far, u);
+    ASSERT_LE(std::abs(obs.state_estimate()[0]), 10.0 + 1e-9);
+    ASSERT_LE(std::abs(obs.fault_estimate()[0]), 5.0);
+  }
+  EXPECT_GE(obs.restarts(), 1u);
+  EXPECT_FALSE(obs.set_limits(0.0, 1.0, 1.0));
+  EXPECT_FALSE(obs.set_limits(1.0, std::numeric_limits<double>::infinity(), 1.0));
+  EXPECT_EQ(obs.state_limit(), 10.0);
 }
 
 TEST(FaultObserver, ConfigureRejectsABadSamplePeriodOrSigma) {

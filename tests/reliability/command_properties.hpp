@@ -2,14 +2,17 @@
 // (runtime/controller.hpp, runtime/types.hpp, ARCHITECTURE.md "status"):
 //   * u and rotor_speed_squared are finite; every Omega_i^2 lies in [0, Omega_max^2];
 //   * a non-finite state, reference or fault estimate gives exactly the safe command
-//     (zero torque, hover thrust U4 = g through the mixer) with kStatusNonFiniteInput;
+//     (zero torque, hover thrust U4 = g through the mixer) with kStatusNonFiniteInput, and
+//     kStatusSingularAttitude exactly when a finite |phi| or |theta| is within the margin;
+//   * kStatusNonFiniteInput never comes with a finite input; a finite input whose command
+//     overflows or leaves Controller::kMaxPlausibleInput gets the safe command with
+//     kStatusCommandRejected (and the singular-attitude bit as on the normal path);
 //   * on the normal path (no kStatusNonFiniteInput): kStatusSingularAttitude is set exactly
 //     when |phi| or |theta| is within the margin of pi/2; kStatusAttitudeClamped is set when
 //     v6 of (41) is below the minimum vertical acceleration (so always when v6 <= 0,
 //     ERRATA 11); kStatusRotorSaturated is set exactly when a requested Omega_i^2 was outside
 //     [0, Omega_max^2].
-// A finite input whose arithmetic overflows also gets the safe command (the guard at the end
-// of update()); the checker counts those.
+// The checker counts the rejected commands.
 #pragma once
 
 #include <cmath>
@@ -52,10 +55,15 @@ bool has_subnormal(const HostileSample<T>& s) {
 }
 
 template <class T>
-bool same_command(const Command<T>& a, const Command<T>& b) {
+bool same_values(const Command<T>& a, const Command<T>& b) {
   for (int i = 0; i < 4; ++i)
     if (!(a.u[i] == b.u[i]) || !(a.rotor_speed_squared[i] == b.rotor_speed_squared[i])) return false;
-  return a.status == b.status;
+  return true;
+}
+
+template <class T>
+bool same_command(const Command<T>& a, const Command<T>& b) {
+  return same_values(a, b) && a.status == b.status;
 }
 
 template <class T>
@@ -84,18 +92,26 @@ std::string check_command(const HostileSample<T>& s, const Command<T>& c, const 
     if (!(c.rotor_speed_squared[i] >= T(0)) || !(c.rotor_speed_squared[i] <= max_sq))
       return "Omega^2 outside [0, Omega_max^2]";
   }
+  const T limit = T(1.5707963267948966) - Controller<T>::kSingularAttitudeMargin;
+  const bool singular = std::fabs(s.x[kPhi]) > limit || std::fabs(s.x[kTheta]) > limit;  // false for NaN
+  const std::uint32_t singular_bit = singular ? static_cast<std::uint32_t>(kStatusSingularAttitude) : 0u;
+  const std::uint32_t safe_bits = safe.status & ~static_cast<std::uint32_t>(kStatusNonFiniteInput);
   const bool finite = finite_input(s);
   if (!finite) {
     ++n.non_finite_input;
-    return same_command(c, safe) ? "" : "non-finite input without the safe command";
+    if (!same_values(c, safe)) return "non-finite input without the safe command";
+    return c.status == (safe_bits | kStatusNonFiniteInput | singular_bit) ? "" : "non-finite input: status bits wrong";
   }
   if (has_subnormal(s)) ++n.subnormal_input;
-  if (c.status & kStatusNonFiniteInput) {
+  if (c.status & kStatusNonFiniteInput) return "kStatusNonFiniteInput for a finite input";
+  for (int i = 0; i < 4; ++i)
+    if (!(std::fabs(c.u[i]) <= Controller<T>::kMaxPlausibleInput)) return "a command beyond kMaxPlausibleInput";
+  if (c.status & kStatusCommandRejected) {
     ++n.overflow_fallback;
-    return same_command(c, safe) ? "" : "kStatusNonFiniteInput without the safe command";
+    if (!same_values(c, safe)) return "kStatusCommandRejected without the safe command";
+    const std::uint32_t rest = c.status & ~static_cast<std::uint32_t>(kStatusYawBounded);
+    return rest == (safe_bits | kStatusCommandRejected | singular_bit) ? "" : "rejected command: status bits wrong";
   }
-  const T limit = T(1.5707963267948966) - Controller<T>::kSingularAttitudeMargin;
-  const bool singular = std::fabs(s.x[kPhi]) > limit || std::fabs(s.x[kTheta]) > limit;
   if (singular != ((c.status & kStatusSingularAttitude) != 0u)) return "kStatusSingularAttitude wrong";
   if (singular) ++n.singular;
   if (std::fabs(s.x[kPhi]) == HostileValues<T>::kHalfPi || std::fabs(s.x[kTheta]) == HostileValues<T>::kHalfPi)

@@ -24,8 +24,7 @@ bool all_finite(const Command<double>& c) {
   return true;
 }
 
-void expect_safe_command(const Command<double>& c, double g) {
-  EXPECT_TRUE(c.status & kStatusNonFiniteInput);
+void expect_safe_values(const Command<double>& c, double g) {
   EXPECT_EQ(c.u[0], 0.0);
   EXPECT_EQ(c.u[1], 0.0);
   EXPECT_EQ(c.u[2], 0.0);
@@ -35,6 +34,11 @@ void expect_safe_command(const Command<double>& c, double g) {
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(c.rotor_speed_squared[i], p.mass * g / (4.0 * p.thrust_coefficient), 1e-6);
   }
+}
+
+void expect_safe_command(const Command<double>& c, double g) {
+  EXPECT_TRUE(c.status & kStatusNonFiniteInput);
+  expect_safe_values(c, g);
 }
 
 double hover_state[12] = {};
@@ -97,12 +101,55 @@ TEST(ControllerSafety, HugeFiniteInputsNeverProduceNonFiniteCommands) {
     const Command<double> cmd = c.update(x, r);
     // THEN the command is finite; when something overflowed it is the safe command
     ASSERT_TRUE(all_finite(cmd)) << i;
-    if (cmd.status & kStatusNonFiniteInput) {
+    EXPECT_FALSE(cmd.status & kStatusNonFiniteInput) << i;  // every input was finite
+    if (cmd.status & kStatusCommandRejected) {
       ++fell_back;
       EXPECT_EQ(cmd.u[3], paper_config<double>().vehicle.gravity);
     }
   }
   EXPECT_GT(fell_back, 0);  // the draws do reach the overflow path
+}
+
+// An absurd finite command never goes out with status 0: with ideal actuators (no rotor limit
+// to saturate against) a huge climb-rate error asks for U4 of order 1e255; the controller
+// returns the safe command with kStatusCommandRejected instead, and flies on afterwards.
+TEST(ControllerSafety, AnAbsurdFiniteCommandIsRejectedNotSentWithStatusZero) {
+  ControllerConfig<double> config = paper_config<double>();
+  config.max_rotor_speed = kInf;
+  const double g = config.vehicle.gravity;
+  for (const double speed : {-1e8, -1e120, -7.7e255}) {
+    Controller<double> c(config);
+    double x[12] = {};
+    x[kDZ] = speed;
+    const Command<double> cmd = c.update(x, paper_reference(0.0));
+    EXPECT_NE(cmd.status, 0u) << speed;
+    EXPECT_TRUE(cmd.status & kStatusCommandRejected) << speed;
+    EXPECT_FALSE(cmd.status & kStatusNonFiniteInput) << speed;
+    expect_safe_values(cmd, g);
+    for (double u : cmd.u) EXPECT_LE(std::fabs(u), Controller<double>::kMaxPlausibleInput);
+    const Command<double> next = c.update(hover_state, paper_reference(0.0));
+    EXPECT_FALSE(next.status & kStatusCommandRejected) << speed;
+  }
+}
+
+// In fail-safe the status still tells the truth: a singular attitude keeps its bit, and
+// kStatusNonFiniteInput is set only when an input was not finite.
+TEST(ControllerSafety, FailSafeStatusKeepsTheSingularAttitudeBit) {
+  ControllerConfig<double> config = paper_config<double>();
+  config.max_rotor_speed = kInf;
+  Controller<double> c(config);
+  double x[12] = {};
+  x[kPhi] = 1.55;
+  x[kDPhi] = kNaN;
+  const Command<double> bad_input = c.update(x, paper_reference(0.0));
+  EXPECT_TRUE(bad_input.status & kStatusNonFiniteInput);
+  EXPECT_TRUE(bad_input.status & kStatusSingularAttitude);
+  x[kDPhi] = 0.0;
+  x[kDZ] = -1e200;
+  const Command<double> rejected = c.update(x, paper_reference(0.0));
+  EXPECT_TRUE(rejected.status & kStatusCommandRejected);
+  EXPECT_TRUE(rejected.status & kStatusSingularAttitude);
+  EXPECT_FALSE(rejected.status & kStatusNonFiniteInput);
 }
 
 TEST(ControllerSafety, SingularAttitudeIsFlagged) {

@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
     const rf::ControllerDiagnostics<float>& d = impl.diagnostics();
 
     target_bound::StepValues s{};
-    s.fail_safe = (host.status & target_ctrl::kStatusNonFiniteInput) != 0u;
+    s.fail_safe = (host.status & (target_ctrl::kStatusNonFiniteInput | target_ctrl::kStatusCommandRejected)) != 0u;
     s.yaw = d.desired.yaw;
     for (int j = 0; j < 3; ++j) {
       s.v[j] = d.position.virtual_control[j];
