@@ -3,6 +3,7 @@
 //                            [--gains gains.json | --design design.json] -o DIR
 // writes DIR/trace.csv and DIR/metrics.json. A run that diverged is still a success
 // (exit 0): metrics.json says so.
+#include <cstdio>
 #include <iostream>
 
 #include "design/cli/commands.hpp"
@@ -53,10 +54,19 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
       throw InputError("", 0, "--inputs", "--inputs is only used with --controller openloop");
     }
     const sim::Scenario& sc = runs::scenario_by_name(s, o->scenario);
+    // A window no control step reaches would give no errors at all: bad input here, where
+    // the one run is the whole answer (tables of many runs say "not measured" instead).
+    if (!(s.simulation.window[0] < sc.duration))
+    {
+      char why[240];
+      std::snprintf(why, sizeof why, "the window [%g, %g] s starts after the end of scenario `%s` (%g s): nothing "
+                    "would be measured", s.simulation.window[0], s.simulation.window[1], sc.name.c_str(), sc.duration);
+      throw InputError(s.file, 0, "simulation.window", why);
+    }
     OutputDir out(o->out);
+    ro.trace_file = out.staged_path("trace.csv").string();  // streamed, never held whole
     const sim::SimulationResult r = run_with_observer(s, sc, ro, o->observer_law, shipped ? &*shipped : nullptr);
     const nlohmann::json m = sim::to_json(r.metrics);
-    out.stage("trace.csv", r.trace.to_csv());
     out.stage("metrics.json", m.dump(2) + "\n");
     out.commit();
     if (o->json) std::cout << m.dump(2) << "\n";

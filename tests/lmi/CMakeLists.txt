@@ -9,6 +9,7 @@ add_executable(rotorforge_lmi_tests
   lmi_command_test.cpp
   discrete_certificate_test.cpp
   ${PROJECT_SOURCE_DIR}/design/cli/lmi_command.cpp
+  ${PROJECT_SOURCE_DIR}/design/cli/lmi_heartbeat.cpp
 )
 target_link_libraries(rotorforge_lmi_tests PRIVATE rotorforge_lmi GTest::gtest_main)
 target_compile_options(rotorforge_lmi_tests PRIVATE ${ROTORFORGE_WARNINGS})
