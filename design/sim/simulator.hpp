@@ -141,8 +141,13 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     noise.sample(t, in.acceleration_disturbance);
     in.thrust_fault = f;
     rk4_step(plant, in, opt.step, x);
-    // Divergence is detected at the step it happens, with the time and the state.
-    if (std::string why = divergence_reason(x, ref, opt.divergence_bound); !why.empty()) {
+    // Divergence is detected at the step it happens, with the time and the state. A law whose
+    // command the controller had to reject as absurd (kStatusCommandRejected) is no flight
+    // either, although the safe command it returned instead keeps the vehicle up.
+    std::string why = divergence_reason(x, ref, opt.divergence_bound);
+    if (why.empty() && (cmd.status & kStatusCommandRejected) != 0u)
+      why = "the controller rejected its own command as absurd (kStatusCommandRejected)";
+    if (!why.empty()) {
       Divergence& d = res.metrics.divergence;
       d.diverged = true;
       d.time = t + opt.step;
