@@ -3,11 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "design/cli/lmi_heartbeat.hpp"
 #include "design/common/errors.hpp"
+#include "design/common/output_dir.hpp"
 #include "design/lmi/builtin_models.hpp"
 
 namespace rotorforge::cli {
@@ -78,6 +82,44 @@ TEST(LmiCommand, JsonStdoutPrintsTheDesign) {
   const auto j = nlohmann::json::parse(out);
   EXPECT_EQ(j["model"], "takeoff-printed");
   EXPECT_TRUE(j["certificate"]["passed"].get<bool>());
+}
+
+// GIVEN an output folder that another writer holds WHEN lmi -o writes there THEN a clear
+// input error before any solve, and the other writer's staging is untouched (lmi uses the
+// same OutputDir as every command).
+TEST(LmiCommand, OutputFolderHeldByAnotherWriterIsRefused) {
+  const fs::path dir = fresh_dir("locked");
+  OutputDir other(dir.string());
+  try {
+    run_lmi_design(observer::takeoff_problem(), dir.string(), false, true);
+    FAIL() << "lmi wrote into a folder another command holds";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "-o");
+    EXPECT_NE(std::string(e.what()).find("another rotorforge command"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_directory(other.staging()));
+  EXPECT_FALSE(fs::exists(dir / "observer.json"));
+}
+
+// GIVEN a solve longer than the heartbeat's first interval WHEN it runs THEN progress lines
+// with the elapsed time and the solver calls appear on stderr; a quiet one prints none.
+TEST(LmiCommand, LongSolvesPrintProgress) {
+  ::testing::internal::CaptureStderr();
+  {
+    LmiHeartbeat beat("lmi", 40, true, 0.05, 0.05);
+    const observer::DesignOptions o = beat.options();
+    o.on_solve(3, 0.1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("lmi: still solving the observer LMI (40 states)"), std::string::npos) << err;
+  EXPECT_NE(err.find("3 solver calls so far"), std::string::npos) << err;
+  ::testing::internal::CaptureStderr();
+  {
+    LmiHeartbeat quiet("lmi", 40, false, 0.01, 0.01);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(LmiCommand, MalformedCheckFileIsAnInputError) {
