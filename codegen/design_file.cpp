@@ -9,6 +9,7 @@
 #include "codegen/json_fields.hpp"
 #include "codegen/names.hpp"
 #include "codegen/observer_block.hpp"
+#include "design/common/text_checks.hpp"
 #include "design/spec/key_table.hpp"
 
 namespace rotorforge::codegen {
@@ -274,6 +275,9 @@ Design read_design_json(const std::string& text, const std::string& file) {
 
   Design d;
   d.tool_version = in.string(root, "tool_version", "");
+  // It is printed in a // comment of the header: a line break (or a trailing backslash,
+  // which splices the next line into the comment) would put text into the code.
+  if (const std::string p = name_problem(d.tool_version); !p.empty()) in.fail("tool_version", p);
   const Json& spec = in.object(root, "spec", "");
   in.only(spec, {"file", "hash"}, "spec");
   d.spec.file = in.string(spec, "file", "spec");

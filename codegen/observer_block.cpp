@@ -56,6 +56,9 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
           path);
   ObserverDesign o;
   o.model = in.string(block, "model", path);
+  // The model's name is printed in a comment of the header; only the known models exist.
+  if (o.model != "takeoff" && o.model != "takeoff-printed" && o.model != "custom")
+    in.fail(JsonFields::child(path, "model"), "expected takeoff, takeoff-printed or custom");
   o.law = in.string(block, "law", path);
   if (o.law != "adaptive" && o.law != "fast")
     in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + o.law + "`");

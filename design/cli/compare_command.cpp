@@ -53,8 +53,9 @@ void register_compare(CLI::App& app, GlobalOptions& g) {
         all.push_back(sim::to_json(r.metrics));
         if (!g.quiet)
           std::cerr << "compare: " << sc->name << " / " << runs::to_string(k) << ": RMS position error "
-                    << r.metrics.rms_position_error << " m" << (r.metrics.divergence.diverged ? " (diverged)" : "")
-                    << "\n";
+                    << (r.metrics.not_measured.empty() ? report::table_number(r.metrics.rms_position_error, "%.6g") + " m"
+                                                       : "not measured (" + r.metrics.not_measured + ")")
+                    << (r.metrics.divergence.diverged ? " (diverged)" : "") << "\n";
       }
       report::PlotSettings ps;
       ps.max_rotor_speed = s.controller.max_rotor_speed;

@@ -9,6 +9,7 @@
 #include "design/cli/common_options.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
+#include "design/report/metrics_table.hpp"
 #include "design/runs/run_scenario.hpp"
 #include "design/sim/metrics_json.hpp"
 
@@ -64,8 +65,9 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
     if (!g.quiet) {
       std::cerr << "simulate: " << sc.name << " with " << o->controller << " on the "
                 << model::to_string(ro.plant) << " plant: RMS position error "
-                << r.metrics.rms_position_error << " m over [" << r.metrics.window[0] << ", "
-                << r.metrics.window[1] << "] s";
+                << (r.metrics.not_measured.empty() ? report::table_number(r.metrics.rms_position_error, "%.6g") + " m"
+                                                   : "not measured (" + r.metrics.not_measured + ")")
+                << " over [" << r.metrics.window[0] << ", " << r.metrics.window[1] << "] s";
       if (r.metrics.divergence.diverged)
         std::cerr << "; DIVERGED at t = " << r.metrics.divergence.time << " s (" << r.metrics.divergence.reason << ")";
       std::cerr << "\n";

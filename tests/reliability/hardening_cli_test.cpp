@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/cli/cli_runner.hpp"
 
 namespace rotorforge::testing {
@@ -73,6 +75,31 @@ TEST(GeneratedText, ControlCharactersInScenarioNamesAndDescriptionsAreRefusedAtL
     }
   }
   EXPECT_FALSE(fs::exists(marker)) << "a command embedded in a spec ran";
+  EXPECT_FALSE(fs::exists(d.path() / "out"));
+}
+
+// GIVEN a design.json whose strings that the header prints in comments (tool_version, the
+// observer's model) hold a line break, a backslash that splices lines, or code WHEN generate
+// renders it THEN exit 2 naming the field, and no header exists.
+TEST(GeneratedText, DesignJsonStringsThatReachHeaderCommentsAreValidated) {
+  TempDir d;
+  ASSERT_EQ(run_cli("-q generate -o " + d.str() + "/gen").code, 0);
+  const nlohmann::ordered_json base = nlohmann::ordered_json::parse(read_file(d.path() / "gen/design.json"));
+  ASSERT_TRUE(base.contains("observer"));
+  int n = 0;
+  for (const std::string& text : {std::string("0.1.0\n#error injected"), std::string("0.1.0\\"), std::string("0.1.0\r"),
+                                  std::string("x */ int y; /*"), std::string("")}) {
+    for (const char* field : {"tool_version", "observer.model"}) {
+      nlohmann::ordered_json j = base;
+      if (std::string(field) == "tool_version") j["tool_version"] = text;
+      else j["observer"]["model"] = text;
+      const std::string file = "edited" + std::to_string(n++) + ".json";
+      d.write(file, j.dump(2));
+      const CliResult r = run_cli("-q generate " + d.str() + "/" + file + " -o " + d.str() + "/out");
+      EXPECT_EQ(r.code, 2) << field << " = " << yaml_quoted(text) << "\n" << r.err;
+      EXPECT_NE(r.err.find(file + ": " + field), std::string::npos) << r.err;
+    }
+  }
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
 
