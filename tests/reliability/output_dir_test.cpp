@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <memory>
@@ -35,6 +36,24 @@ TEST(OutputDir, StagingNamesAreUniqueWithinOneProcess) {
     EXPECT_TRUE(names.insert(out.staging().filename().string()).second) << out.staging();
     EXPECT_EQ(out.staging().parent_path(), out.path());
   }
+}
+
+// GIVEN a staging folder left by a killed command whose PID this process now has (PID 1 in
+// every container) WHEN this command commits THEN only its own files move in.
+TEST(OutputDir, AStaleStagingFolderOfTheSamePidIsNeverCommitted) {
+  TempDir d;
+  const fs::path stale = d.path() / "out" / (".rotorforge-staging-" + std::to_string(::getpid()));
+  fs::create_directories(stale);
+  std::ofstream(stale / "design.json") << "stale\n";
+  {
+    OutputDir out(d.str() + "/out");
+    EXPECT_NE(out.staging(), stale);
+    out.stage("gains.json", "fresh\n");
+    out.commit();
+  }
+  EXPECT_FALSE(fs::exists(d.path() / "out/design.json"));
+  EXPECT_EQ(read_file(d.path() / "out/gains.json"), "fresh\n");
+  EXPECT_EQ(read_file(stale / "design.json"), "stale\n") << "another command's folder is not touched";
 }
 
 TEST(OutputDir, ASecondWriterOfTheSameFolderGetsAClearErrorAndTheFirstIsUnharmed) {
