@@ -18,11 +18,13 @@ constexpr std::size_t kMaxCsvBytes = 64u << 20;         // --inputs, waypoint an
 constexpr double kMaxStepsPerRun = 1e8;
 constexpr double kMaxStepsPerSpec = 4e8;
 constexpr double kMaxTraceRows = 1e7;
-// Tuning work: budget x (1 + monte_carlo) x the steps of the tuning scenarios.
-constexpr double kMaxTuningSteps = 1e12;
+// Tuning work: budget x (1 + monte_carlo) x the steps of the tuning scenarios (the default
+// tuning is 2.2e8; 2e10 is about a day of one core, and no product of the keys' own bounds
+// can overflow past it unnoticed).
+constexpr double kMaxTuningSteps = 2e10;
 
-// The observer LMI (51): states of A (the SDP grows with n^2 unknowns; a 40-state problem
-// takes minutes).
+// The observer LMI (51): states of A (the SDP grows with n^2 unknowns; 16 states solve in
+// about 4 s with the decay-rate bisection, 40 states took 347 s).
 constexpr int kMaxObserverStates = 16;
 
 }  // namespace rotorforge::limits
