@@ -289,7 +289,11 @@ TEST(GeneratedCode, NumbersThatUnderflowOrOverflowFloatAreRefusedNamingTheValue)
     EXPECT_NE(r.err.find(x.field), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(x.value), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("underflows float"), std::string::npos) << r.err;
+    // The same through --scalar float on a double spec; as double it generates.
     const fs::path dbl = d.write("g.yaml", x.yaml);
+    const CliResult o = run_cli("-q generate " + dbl.string() + " --scalar float -o " + d.str() + "/out");
+    EXPECT_EQ(o.code, 2) << x.yaml << o.err;
+    EXPECT_NE(o.err.find(x.field), std::string::npos) << o.err;
     EXPECT_EQ(run_cli("-q generate " + dbl.string() + " -o " + d.str() + "/double").code, 0) << x.yaml;
   }
   EXPECT_FALSE(fs::exists(d.path() / "out"));

@@ -130,8 +130,10 @@ TEST(OutputSignals, SigintAndSigtermAtRandomPointsOfDesignLeaveTheFolderAsItWas)
 TEST(OutputSignals, TwoCommandsWritingOneFolderGiveOneSuccessAndOneClearError) {
   TempDir d;
   // A simulation long enough that the second command starts while the first writes.
-  const fs::path spec = d.write("long.yaml", "scenarios:\n  - name: long\n    duration: 400\n"
-                                             "    reference: {type: hover, point: [0, 0, 1]}\n");
+  // A simulation of some seconds, so that the second command starts (milliseconds after the
+  // first one's staging folder appears) while the first writes.
+  const fs::path spec = d.write("long.yaml", "simulation:\n  trace_period: 1\nscenarios:\n  - name: long\n"
+                                             "    duration: 4000\n    reference: {type: hover, point: [0, 0, 1]}\n");
   const fs::path out = d.path() / "out";
   const pid_t first = spawn({"-q", "simulate", spec.string(), "--scenario", "long", "-o", out.string()}, d.path() / "first.txt");
   ASSERT_TRUE(wait_for_staging(out, first, 120)) << read_file(d.path() / "first.txt");
