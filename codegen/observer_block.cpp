@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "design/common/limits.hpp"
+
 namespace rotorforge::codegen {
 
 Json matrix_to_json(const Matrix& m) {
@@ -70,7 +72,13 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   auto read = [&](const char* key) {
     return matrix_from_json(in.field(block, key, path), in, JsonFields::child(path, key));
   };
-  o.A = read("A"); o.B = read("B"); o.C = read("C"); o.E = read("E");
+  o.A = read("A");
+  // The observer's arrays are written into the header: bounded like the LMI that made them.
+  if (o.A.rows > limits::kMaxObserverStates)
+    in.fail(JsonFields::child(path, "A"), "has " + std::to_string(o.A.rows) +
+                                              " states, more than the limit kMaxObserverStates = " +
+                                              std::to_string(limits::kMaxObserverStates));
+  o.B = read("B"); o.C = read("C"); o.E = read("E");
   o.P = read("P"); o.Y = read("Y"); o.F = read("F"); o.L = read("L"); o.Gamma = read("Gamma");
   o.GammaF = read("GammaF");
 

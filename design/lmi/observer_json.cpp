@@ -169,6 +169,10 @@ CheckInput check_input_from_json(const json& j, const std::string& file) {
       throw InputError(file, 0, key, "is missing");
   };
   matrix("A", custom, p.A);
+  if (p.A.rows() > limits::kMaxObserverStates)
+    throw InputError(file, 0, "A", "has " + std::to_string(p.A.rows()) +
+                                       " states, more than the limit kMaxObserverStates = " +
+                                       std::to_string(limits::kMaxObserverStates));
   matrix("C", custom, p.C);
   matrix("E", custom, p.E);
   if (custom) p.B = Eigen::MatrixXd::Zero(p.A.rows(), 0);

@@ -246,6 +246,12 @@ TEST(ResourceLimits, ObserverStateCountIsBoundedBeforeTheSolve) {
     EXPECT_EQ(r.code, 2) << n << r.err;
     EXPECT_NE(r.err.find("observer.A"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("kMaxObserverStates"), std::string::npos) << r.err;
+    // The same bound for matrices given to lmi --check.
+    d.write("check.json", "{\"A\": " + rows(n, n, -1) + ", \"C\": " + rows(n, n, 1) + ", \"E\": " + rows(n, 1, 1) + "}");
+    const CliResult c = run_cli("lmi --check " + d.str() + "/check.json");
+    EXPECT_EQ(c.code, 2) << n << c.err;
+    EXPECT_NE(c.err.find("check.json: A"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("kMaxObserverStates"), std::string::npos) << c.err;
   }
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
