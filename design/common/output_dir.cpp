@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -109,8 +110,14 @@ OutputDir::OutputDir(const std::string& dir) : dir_(dir) {
 }
 
 void OutputDir::abandon() noexcept {
-  std::error_code ec;
-  if (!staging_.empty()) fs::remove_all(staging_, ec);
+  // After a signal the command's other threads (and a gnuplot it started) may still create
+  // files in the staging folder while it is removed: remove again until it is gone.
+  for (int attempt = 0; !staging_.empty() && attempt < 200; ++attempt) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+    if (!fs::exists(staging_, ec)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   if (!committed_) remove_created(created_);
 }
 
