@@ -162,7 +162,15 @@ void OutputDir::commit() {
   for (std::size_t i = 0; i < names.size(); ++i) {
     const fs::path target = dir_ / names[i];
     // link() does not follow a symbolic link: a link in DIR is replaced, never written through.
-    if (::link(target.c_str(), (backup / names[i]).c_str()) == 0) had_old[i] = true;
+    if (::link(target.c_str(), (backup / names[i]).c_str()) == 0) {
+      had_old[i] = true;
+    } else if (errno != ENOENT && errno != EPERM) {
+      // The file it would replace cannot be kept for an undo (EPERM: a folder, whose rename
+      // below fails anyway): stop before anything changes further.
+      const std::string why = std::strerror(errno);
+      undo();
+      throw InputError(target.string(), 0, "-o", "cannot move into place (nothing was changed): " + why);
+    }
     fs::rename(staging_ / names[i], target, ec);
     if (ec) {
       const std::string why = ec.message();
