@@ -89,7 +89,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     std::optional<observer::ObserverDesign> obs;
     std::optional<runs::TakeoffObserverGains> takeoff;
     if (s.observer.IsDefined() && !s.observer.IsNull()) {
-      const observer::ObserverProblem problem = observer::observer_problem_from_yaml(s.observer, s.file);
+      const observer::ObserverProblem problem = codegen::observer_problem_of(s);
       LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
       obs = observer::design_observer(problem, beat.options());
       rep.observer = &*obs;
