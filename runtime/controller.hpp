@@ -194,6 +194,9 @@ class Controller {
   }
 
   const ControllerDiagnostics<T>& diagnostics() const noexcept { return diagnostics_; }
+  // The yaw the attitude law tracked at the last update: the yaw governor's target, or the
+  // (ramped) reference yaw without a governor.
+  T yaw_target() const noexcept { return diagnostics_.target.angle[2]; }
   // s_i of the last update (12), (17); i = 0, 1, 2 for roll, pitch, yaw.
   T sliding_surface(int i) const noexcept { return diagnostics_.attitude.surface[i]; }
   // V_s of (18) at the last update.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/report/metrics_table.hpp"
 
@@ -164,6 +165,17 @@ std::string design_report_markdown(const DesignReport& r) {
     << num(s.simulation.window[0]) << ", " << num(s.simulation.window[1]) << "] s. " << v.diverged_runs << " of "
     << v.rows.size() << " runs diverged.\n\n"
     << report::metrics_table(v.rows) << "\n";
+  if (!v.chattering.empty()) {
+    o << "### Chattering against the sign law\n\nTotal variation of U1..U3 over the window (each axis over its torque "
+         "authority), the shipped switching function (`"
+      << switching_name(s.controller.switching)
+      << "`) against the sign law of (19) at the same gains, design plant:\n\n| scenario | shipped | sign | ratio |\n"
+         "| --- | ---: | ---: | ---: |\n";
+    for (const ChatteringRow& c : v.chattering)
+      o << "| " << c.scenario << " | " << num(c.shipped) << " | " << num(c.sign) << " | " << num(100 * c.ratio(), "%.3g")
+        << " % |\n";
+    o << "\n";
+  }
   if (!v.faults.empty()) {
     o << "### Fault estimation (Section V.B)\n\n| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
          "settling times [s] |\n| --- | --- | ---: | ---: | ---: | --- |\n";

@@ -7,6 +7,7 @@
 #include "design/lmi/certificate.hpp"
 #include "design/lmi/observer_problem.hpp"
 #include "design/report/trajectory_plots.hpp"
+#include "design/tuning/tuner.hpp"
 
 namespace rotorforge::cli {
 
@@ -34,6 +35,39 @@ bool plotted(const spec::Spec& s, const sim::Scenario& sc) {
   // spec's text names it).
   if (!sim::find_scenario(sim::builtin_scenarios(), name)) return true;
   return s.text.find("name: " + name) != std::string::npos;
+}
+
+bool in_tuning_set(const spec::Spec& s, const std::string& name) {
+  for (const std::string& n : s.tuning.scenarios)
+    if (n == name) return true;
+  return false;
+}
+
+double scaled_variation(const sim::Metrics& m, const std::array<double, 3>& authority) {
+  double tv = 0;
+  for (int i = 0; i < 3; ++i) tv += m.total_variation[i] / authority[i];
+  return tv;
+}
+
+// The sliding-mode runs of the noise-free tuning scenarios flown once more with sign
+// switching: how much of the sign law's chattering the shipped switching function leaves.
+std::vector<ChatteringRow> chattering_against_sign(const spec::Spec& final_spec, const std::vector<sim::Metrics>& rows) {
+  std::vector<ChatteringRow> out;
+  if (final_spec.controller.switching == Switching::kSign) return out;
+  spec::Spec sign_spec = final_spec;
+  sign_spec.controller.switching = Switching::kSign;
+  const std::array<double, 3> a = tuning::chattering_scale(final_spec);
+  for (const sim::Metrics& m : rows) {
+    if (m.controller != "bsmc" || m.plant != model::to_string(model::PlantModel::kDesign)) continue;
+    const sim::Scenario* sc = sim::find_scenario(final_spec.scenarios, m.scenario);
+    if (!sc || sc->noise.enabled || sc->plant || !in_tuning_set(final_spec, m.scenario)) continue;
+    runs::RunOptions ro;
+    ro.controller = runs::ControllerKind::kBsmc;
+    ro.plant = model::PlantModel::kDesign;
+    const sim::SimulationResult r = runs::run_scenario(sign_spec, *sc, ro);
+    out.push_back({m.scenario, scaled_variation(m, a), scaled_variation(r.metrics, a)});
+  }
+  return out;
 }
 
 }  // namespace
@@ -67,6 +101,8 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
     for (const std::string& f : report::plot_trajectories(plot_dir, sc.name, sc.name + ": " + sc.description, traces, ps))
       v.plots.push_back(f);
   }
+
+  v.chattering = chattering_against_sign(final_spec, v.rows);
 
   // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
   if (observer) {

@@ -18,10 +18,20 @@ struct FaultEstimationRow {
   std::vector<double> settling_times;
 };
 
+// Chattering of the shipped switching function against the sign law of (19) at the same
+// gains, same scenario and plant: total variation of U1..U3 over the metrics window, each
+// axis relative to its torque authority.
+struct ChatteringRow {
+  std::string scenario;
+  double shipped = 0, sign = 0;  // sum_i TV(U_i) / A_i
+  double ratio() const { return sign > 0 ? shipped / sign : 0.0; }
+};
+
 struct Verification {
   std::vector<sim::Metrics> rows;  // scenario x controller x plant
   int diverged_runs = 0;
   std::vector<FaultEstimationRow> faults;  // the take-off scenarios with both laws
+  std::vector<ChatteringRow> chattering;   // noise-free tuning scenarios, design plant, bsmc
   bool certificate_checked = false, certificate_passed = false;
   std::string certificate_reason;
   std::vector<std::string> plots;  // PNG file names written into the plot folder

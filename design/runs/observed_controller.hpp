@@ -41,6 +41,7 @@ class ObservedController {
     return cmd;
   }
   double fault_estimate() const noexcept { return estimate_; }
+  double yaw_target() const noexcept { return ctrl_.yaw_target(); }
 
  private:
   Controller<double> ctrl_;

@@ -20,7 +20,8 @@ MetricsAccumulator::MetricsAccumulator(std::array<double, 2> window, std::vector
 }
 
 void MetricsAccumulator::on_control_step(double t, double dt, const model::State& x,
-                                         const Reference<double>& r, const Command<double>& c) {
+                                         const Reference<double>& r, const Command<double>& c,
+                                         double yaw_target) {
   ++steps_;
   const bool saturated = (c.status & kStatusRotorSaturated) != 0u;
   if (saturated) {
@@ -51,6 +52,12 @@ void MetricsAccumulator::on_control_step(double t, double dt, const model::State
   const double ey = wrap_angle(r.yaw - x[kPsi]);
   sum_sq_pos_ += ep * ep;
   sum_sq_yaw_ += ey * ey;
+  const double eg = std::isnan(yaw_target) ? ey : wrap_angle(yaw_target - x[kPsi]);
+  sum_sq_yaw_target_ += eg * eg;
+  pos_ise_ += ep * ep * dt;
+  yaw_target_ise_ += eg * eg * dt;
+  pos_itae_ += t * ep * dt;
+  yaw_target_itae_ += t * std::fabs(eg) * dt;
   const double ez = r.position[2] - x[kZ];
   sum_sq_alt_ += ez * ez;
   max_pos_ = std::max(max_pos_, ep);
@@ -94,6 +101,11 @@ void MetricsAccumulator::finish(Metrics& m, const model::State& x, const Referen
   const double n = window_samples_ > 0 ? static_cast<double>(window_samples_) : 1.0;
   m.rms_position_error = std::sqrt(sum_sq_pos_ / n);
   m.rms_yaw_error = std::sqrt(sum_sq_yaw_ / n);
+  m.rms_yaw_target_error = std::sqrt(sum_sq_yaw_target_ / n);
+  m.position_ise = pos_ise_;
+  m.yaw_target_ise = yaw_target_ise_;
+  m.position_itae = pos_itae_;
+  m.yaw_target_itae = yaw_target_itae_;
   m.rms_altitude_error = std::sqrt(sum_sq_alt_ / n);
   m.max_position_error = max_pos_;
   m.integral_squared_error = ise_;
@@ -115,7 +127,7 @@ void MetricsAccumulator::finish(Metrics& m, const model::State& x, const Referen
   if (window_samples_ == 0) {
     // The run never reached the window (it diverged before): its window errors do not
     // exist, and must not read as perfect tracking (metrics.json writes them as null).
-    m.rms_position_error = m.rms_yaw_error = m.rms_altitude_error = m.max_position_error = NAN;
+    m.rms_position_error = m.rms_yaw_error = m.rms_yaw_target_error = m.rms_altitude_error = m.max_position_error = NAN;
   }
   m.has_fault_estimate = have_fault_;
   if (have_fault_) {

@@ -28,7 +28,15 @@ struct Metrics {
   std::array<double, 2> window = {5.0, 20.0};
   double rms_position_error = 0.0;
   double max_position_error = 0.0;
-  double rms_yaw_error = 0.0;
+  double rms_yaw_error = 0.0;             // of the reference yaw minus yaw, over the window [rad]
+  // Of the yaw target the attitude law tracks (the yaw governor's psi_g, yaw_governor.hpp;
+  // the reference itself without a governor) minus yaw: what the gains can change. The
+  // governor's departure from an infeasible yaw reference is the vehicle's, not the gains'.
+  double rms_yaw_target_error = 0.0;
+  double position_ise = 0.0;               // int over the window of |e_p|^2 dt [m^2 s]
+  double yaw_target_ise = 0.0;             // int over the window of (psi_g - psi)^2 dt [rad^2 s]
+  double position_itae = 0.0;              // int of t |e_p| dt [m s^2]
+  double yaw_target_itae = 0.0;            // int of t |psi_g - psi| dt [rad s^2]
   double final_position_error = 0.0;
   double integral_squared_error = 0.0;  // int (|e_p|^2 + e_psi^2) dt over the window
   double itae = 0.0;                     // int t (|e_p| + |e_psi|) dt over the window
@@ -59,8 +67,9 @@ struct Metrics {
 class MetricsAccumulator {
  public:
   MetricsAccumulator(std::array<double, 2> window, std::vector<double> fault_step_times);
+  // yaw_target: the yaw the attitude law was asked to track at t (NaN: the reference yaw).
   void on_control_step(double t, double dt, const model::State& x, const Reference<double>& r,
-                       const Command<double>& c);
+                       const Command<double>& c, double yaw_target = NAN);
   void on_fault_sample(double t, double f, double f_hat);
   // Saturation after this time [s] counts as after the start-up transient.
   void set_transient(double t) noexcept { transient_ = t; }
@@ -69,7 +78,8 @@ class MetricsAccumulator {
 
  private:
   std::array<double, 2> window_;
-  double sum_sq_pos_ = 0, sum_sq_yaw_ = 0, sum_sq_alt_ = 0, max_pos_ = 0, ise_ = 0, itae_ = 0;
+  double sum_sq_pos_ = 0, sum_sq_yaw_ = 0, sum_sq_yaw_target_ = 0, pos_ise_ = 0, yaw_target_ise_ = 0,
+         pos_itae_ = 0, yaw_target_itae_ = 0, sum_sq_alt_ = 0, max_pos_ = 0, ise_ = 0, itae_ = 0;
   long window_samples_ = 0, steps_ = 0, saturated_ = 0, clamped_ = 0, nonfinite_ = 0, singular_ = 0;
   bool state_finite_ = true;
   std::array<double, 4> tv_ = {0, 0, 0, 0};

@@ -18,6 +18,7 @@ nlohmann::json to_json(const Metrics& m) {
   j["rms_position_error"] = number_or_null(m.rms_position_error);
   j["max_position_error"] = number_or_null(m.max_position_error);
   j["rms_yaw_error"] = number_or_null(m.rms_yaw_error);
+  j["rms_yaw_target_error"] = number_or_null(m.rms_yaw_target_error);
   j["final_position_error"] = number_or_null(m.final_position_error);
   j["rms_altitude_error"] = number_or_null(m.rms_altitude_error);
   j["integral_squared_error"] = number_or_null(m.integral_squared_error);

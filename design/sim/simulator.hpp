@@ -60,6 +60,11 @@ struct has_fault_estimate : std::false_type {};
 template <class C>
 struct has_fault_estimate<C, std::void_t<decltype(std::declval<const C&>().fault_estimate())>>
     : std::true_type {};
+// Controllers that say which yaw their attitude law tracks (the yaw governor's target).
+template <class C, class = void>
+struct has_yaw_target : std::false_type {};
+template <class C>
+struct has_yaw_target<C, std::void_t<decltype(std::declval<const C&>().yaw_target())>> : std::true_type {};
 }  // namespace detail
 
 template <class Ctrl>
@@ -112,7 +117,8 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
           if (!(in.rotor_speed_squared[i] == in.rotor_speed_squared[i])) in.rotor_speed_squared[i] = w_min;
         }
       }
-      acc.on_control_step(t, control_dt, x, ref, cmd);
+      if constexpr (detail::has_yaw_target<Ctrl>::value) acc.on_control_step(t, control_dt, x, ref, cmd, ctrl.yaw_target());
+      else acc.on_control_step(t, control_dt, x, ref, cmd);
       if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
     }
     if (per_trace && k % per_trace == 0) {

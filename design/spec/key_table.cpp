@@ -248,7 +248,12 @@ std::vector<KeyInfo> make_table() {
                   "Give the y channel the x channel's gains (pitch = roll, rho3/rho4 = rho1/rho2); auto: when the "
                   "vehicle is the same in x and y"));
   t.push_back(str("tuning.aggregate", "mean", "mean|worst|mean+worst", "How scenario costs combine"));
-  t.push_back(str("tuning.cost", "ise", "ise|itae", "Tracking term: int(|e_p|^2 + e_psi^2) dt or ITAE"));
+  t.push_back(str("tuning.cost", "ise", "ise|itae",
+                  "Tracking term: int(|e_p|^2 + (l e_psi)^2) dt or ITAE int(t (|e_p| + l |e_psi|)) dt over the window, "
+                  "e_psi against the yaw target the law tracks (the yaw governor's)"));
+  t.push_back(num("tuning.yaw_length", "0", 0, 1e3, false, "m",
+                  "l, the length that turns yaw error into the tracking term's metres (the arc at radius l); "
+                  "0: the vehicle's arm length"));
   t.push_back(num("tuning.chattering_weight", "1e-3", 0, 1e6, false, "",
                   "lambda, weight of the total variation of U1..U3 per step relative to the torque authority"));
   t.push_back(num("tuning.saturation_weight", "1.0", 0, 1e6, false, "",

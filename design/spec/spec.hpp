@@ -54,6 +54,7 @@ struct TuningSettings {
   std::string tie_xy = "auto";  // auto | true | false
   std::string start = "rule";   // rule | spec
   double chattering_weight = 0, saturation_weight = 0, tilt_limit = 0, divergence_penalty = 0;
+  double yaw_length = 0;  // [m]; 0: the vehicle's arm length
   // Per tunable gain name: [min, max] (from the table, or the spec's tuning.bounds).
   std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
   bool ipopt = true;

@@ -127,6 +127,7 @@ TuningResult tune(const spec::Spec& given, const std::function<void(const Tuning
   const DecisionSpace space(t, spec.file, tie_xy);
   CostSettings cost = cost_settings(t, spec.file);
   cost.authority = chattering_scale(spec);
+  if (cost.yaw_length == 0) cost.yaw_length = spec.vehicle.arm_length;
 
   TuningResult res;
   res.tie_xy = tie_xy;

@@ -21,6 +21,7 @@ CostSettings cost_settings(const spec::TuningSettings& t, const std::string& fil
     return v;
   };
   s.chattering_weight = nonnegative(t.chattering_weight, "tuning.chattering_weight");
+  s.yaw_length = nonnegative(t.yaw_length, "tuning.yaw_length");
   s.saturation_weight = nonnegative(t.saturation_weight, "tuning.saturation_weight");
   s.divergence_penalty = nonnegative(t.divergence_penalty, "tuning.divergence_penalty");
   if (!(t.tilt_limit > 0 && t.tilt_limit < M_PI / 2))
@@ -47,7 +48,14 @@ ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSet
   // least the singular attitude, which is what the tilt constraint of the Ipopt stage sees.
   c.max_tilt = std::isfinite(m.max_tilt) ? m.max_tilt : M_PI / 2;
   c.max_rotor_speed = m.max_rotor_speed;
-  c.tracking = s.tracking == TrackingTerm::kIse ? m.integral_squared_error : m.itae;
+  // Tracking first: the position error, and the yaw error against the target the law was
+  // asked to track, in metres of rotor arc (l e_psi). Against the raw reference, an
+  // infeasible yaw (Table 1's vehicle has 0.30 rad/s^2 of yaw authority for the 0.25 that
+  // sin(0.5 t) needs; the governor asks for a third) would weigh 1 rad RMS against
+  // millimetres of position, and the tuner would trade position for yaw it cannot get.
+  const double l = s.yaw_length;
+  c.tracking = s.tracking == TrackingTerm::kIse ? m.position_ise + l * l * m.yaw_target_ise
+                                                : m.position_itae + l * m.yaw_target_itae;
   double tv = 0;
   const double steps = m.window_steps > 0 ? static_cast<double>(m.window_steps) : 1.0;
   for (int i = 0; i < 3; ++i) tv += m.total_variation[i] / (steps * s.authority[i]);

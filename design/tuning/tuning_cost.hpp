@@ -40,6 +40,7 @@ struct CostSettings {
   TrackingTerm tracking = TrackingTerm::kIse;
   Aggregate aggregate = Aggregate::kMean;
   double chattering_weight = 1e-3;
+  double yaw_length = 0.2;  // l [m]: yaw error weighs as the arc it moves a rotor through
   double saturation_weight = 1.0;
   std::array<double, 3> authority = {1, 1, 1};  // A_i [rad/s^2] of the chattering term
   double tilt_limit = 0.8;
