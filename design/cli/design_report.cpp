@@ -125,6 +125,18 @@ void tuning_section(std::ostringstream& o, const tuning::TuningResult& t, const 
   if (!plot.empty()) o << "![tuning convergence](" << plot << ")\n\n";
 }
 
+// Which attitude law ships, and the tuned cost of each (law_choice.hpp).
+void law_section(std::ostringstream& o, const tuning::LawChoice& c) {
+  o << "### Attitude law\n\n" << c.reason << "\n\n| law | cost at the start gains | tuned cost | evaluations | wall time [s] | "
+       "shipped |\n| --- | ---: | ---: | ---: | ---: | --- |\n";
+  for (std::size_t i = 0; i < c.results.size(); ++i) {
+    const tuning::TuningResult& t = c.results[i];
+    o << "| " << runs::to_string(t.controller) << " | " << num(t.start.cost) << " | " << num(t.final.cost) << " | "
+      << t.evaluations << " | " << num(t.wall_time_s, "%.1f") << " | " << (i == c.chosen ? "yes" : "no") << " |\n";
+  }
+  o << "\nThe verification below flies each law with its own tuned gains.\n\n";
+}
+
 void gains_section(std::ostringstream& o, const spec::Spec& s, const ControllerGains<double>& g,
                    const tuning::TuningResult* t) {
   auto list = [](const double* v, int n) {
@@ -156,6 +168,7 @@ std::string design_report_markdown(const DesignReport& r) {
   if (!r.plausibility.empty()) o << "### Plausibility\n\n```\n" << r.plausibility << "```\n\n";
   if (r.observer) observer_section(o, *r.observer);
   if (r.tuning) tuning_section(o, *r.tuning, r.convergence_plot);
+  if (r.laws && r.laws->results.size() > 1) law_section(o, *r.laws);
   else o << "## Tuning\n\nSkipped (`--no-tune`): the spec's gains are the design's.\n\n";
   gains_section(o, s, r.tuning ? r.tuning->gains : s.controller.gains, r.tuning);
 

@@ -10,6 +10,7 @@
 #include "design/cli/design_verification.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/spec/spec.hpp"
+#include "design/tuning/law_choice.hpp"
 #include "design/tuning/tuner.hpp"
 
 namespace rotorforge::cli {
@@ -17,7 +18,8 @@ namespace rotorforge::cli {
 struct DesignReport {
   const spec::Spec* spec = nullptr;
   const observer::ObserverDesign* observer = nullptr;  // null: no observer
-  const tuning::TuningResult* tuning = nullptr;        // null: --no-tune
+  const tuning::TuningResult* tuning = nullptr;        // the shipped law's; null: --no-tune
+  const tuning::LawChoice* laws = nullptr;             // both laws' tunings; null: --no-tune
   std::string convergence_plot;
   codegen::OutputFiles design_files;
   Verification verification;

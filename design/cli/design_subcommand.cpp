@@ -102,32 +102,44 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     }
 
     // 2. Tuning.
-    std::optional<tuning::TuningResult> tuned;
+    std::optional<tuning::LawChoice> laws;
+    const tuning::TuningResult* tuned = nullptr;
     ControllerGains<double> gains = s.controller.gains;
     if (o->no_tune) {
       say("[2/5] tune: skipped (--no-tune), the spec's gains are used");
     } else {
       tuning::ProgressLine line(std::cerr, !g.quiet && ::isatty(STDERR_FILENO));
       try {
-        tuned = tuning::tune(s, [&](const tuning::TuningProgress& p) { line.update(p); }, takeoff ? &*takeoff : nullptr);
+        laws = tuning::tune_laws(s, [&](const std::string& law, const tuning::TuningProgress& p) {
+          tuning::TuningProgress q = p;
+          q.stage = law + " " + p.stage;
+          line.update(q);
+        }, takeoff ? &*takeoff : nullptr);
       } catch (...) {
         line.finish();
         throw;
       }
       line.finish();
+      tuned = &laws->shipped();
       gains = tuned->gains;
-      rep.tuning = &*tuned;
+      rep.tuning = tuned;
+      rep.laws = &*laws;
       out.stage("gains.json", tuning::gains_json(*tuned, s).dump(2) + "\n");
       out.stage("history.csv", tuning::history_csv(*tuned));
       if (tuning::plot_convergence(out.staging().string())) rep.convergence_plot = "convergence.png";
       char buf[200];
-      std::snprintf(buf, sizeof buf, "[2/5] tune: cost %.5g -> %.5g in %ld evaluations, %.1f s", tuned->start.cost,
-                    tuned->final.cost, tuned->evaluations, tuned->wall_time_s);
-      say(buf);
+      for (const tuning::TuningResult& t : laws->results) {
+        std::snprintf(buf, sizeof buf, "[2/5] tune %s: cost %.5g -> %.5g in %ld evaluations, %.1f s%s",
+                      runs::to_string(t.controller), t.start.cost, t.final.cost, t.evaluations, t.wall_time_s,
+                      &t == tuned ? " (shipped)" : "");
+        say(buf);
+      }
     }
 
     // 3. design.json and the header.
-    codegen::Design d = codegen::design_from_spec(s, gains);
+    const runs::ControllerKind shipped = tuned ? tuned->controller : runs::ControllerKind::kBsmc;
+    codegen::Design d = codegen::design_from_spec(
+        s, gains, shipped == runs::ControllerKind::kBackstepping ? AttitudeLaw::kBackstepping : AttitudeLaw::kSlidingMode);
     if (obs) d.observer = codegen::observer_design_block(*obs, s.controller.sample_period);
     const codegen::OutputFiles files = codegen::generated_files(d, s.file, true);
     for (const auto& [name, content] : files) out.stage(name, content);
@@ -139,7 +151,12 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     spec::Spec final_spec = s;
     final_spec.controller.gains = gains;
     const std::string design_json = files.front().first == "design.json" ? files.front().second : files.back().second;
-    rep.verification = verify_design(final_spec, design_json, takeoff ? &*takeoff : nullptr, out.staging().string());
+    const tuning::TuningResult* other = nullptr;
+    if (laws)
+      for (const tuning::TuningResult& t : laws->results)
+        if (&t != tuned) other = &t;
+    rep.verification = verify_design(final_spec, design_json, takeoff ? &*takeoff : nullptr, out.staging().string(),
+                                     shipped, other ? &other->gains : nullptr);
     {
       char buf[200];
       std::snprintf(buf, sizeof buf, "[4/5] verify: %zu runs on the design and rigid-body plants, %d diverged; "
@@ -152,7 +169,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     // Flyable by construction: no run of the tuning set may diverge, and no noise-free one may
     // ask the rotors for the impossible after the start-up transient (a noise scenario's
     // requests answer the noise, which no authority bounds; it is judged on divergence).
-    rep.unflyable = unflyable_runs(rep.verification, s);
+    rep.unflyable = unflyable_runs(rep.verification, s, shipped);
     if (!rep.unflyable.empty()) {
       say("[4/5] verify: " + std::to_string(rep.unflyable.size()) + " runs are not flyable: " + rep.unflyable.front());
     }

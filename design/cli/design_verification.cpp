@@ -73,8 +73,12 @@ std::vector<ChatteringRow> chattering_against_sign(const spec::Spec& final_spec,
 }  // namespace
 
 Verification verify_design(const spec::Spec& final_spec, const std::string& design_json,
-                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir) {
+                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir,
+                           runs::ControllerKind shipped, const ControllerGains<double>* other_gains) {
   Verification v;
+  spec::Spec other_spec = final_spec;
+  if (other_gains) other_spec.controller.gains = *other_gains;
+  auto spec_for = [&](runs::ControllerKind k) -> const spec::Spec& { return k == shipped ? final_spec : other_spec; };
   for (const sim::Scenario& sc : final_spec.scenarios) {
     std::vector<report::TraceFile> traces;
     for (model::PlantModel plant : {model::PlantModel::kDesign, model::PlantModel::kRigidBody}) {
@@ -86,7 +90,7 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
         ro.plant = plant;
         ro.record_trace = plotted(final_spec, sc) && plant == model::PlantModel::kDesign;
         ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? observer : nullptr;
-        const sim::SimulationResult r = runs::run_scenario(final_spec, sc, ro);
+        const sim::SimulationResult r = runs::run_scenario(spec_for(k), sc, ro);
         v.rows.push_back(r.metrics);
         if (r.metrics.divergence.diverged) ++v.diverged_runs;
         if (ro.record_trace) {
@@ -102,7 +106,7 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
       v.plots.push_back(f);
   }
 
-  v.chattering = chattering_against_sign(final_spec, v.rows);
+  v.chattering = chattering_against_sign(spec_for(runs::ControllerKind::kBsmc), v.rows);
 
   // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
   if (observer) {
@@ -147,10 +151,10 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
   return v;
 }
 
-std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec) {
+std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec, runs::ControllerKind shipped) {
   std::vector<std::string> out;
   for (const sim::Metrics& m : v.rows) {
-    if (m.controller != "bsmc") continue;
+    if (m.controller != runs::to_string(shipped)) continue;
     bool in_set = false;
     for (const std::string& n : spec.tuning.scenarios) in_set = in_set || n == m.scenario;
     if (!in_set) continue;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "design/runs/observed_controller.hpp"
+#include "design/runs/run_scenario.hpp"
 #include "design/sim/metrics.hpp"
 #include "design/spec/spec.hpp"
 
@@ -37,14 +38,19 @@ struct Verification {
   std::vector<std::string> plots;  // PNG file names written into the plot folder
 };
 
-// The runs of the tuning set, with the shipped law (bsmc), that are not flyable: diverged, or
+// The runs of the tuning set, with the shipped law, that are not flyable: diverged, or
 // (noise-free scenarios) with rotor requests beyond the limits after simulation.transient.
 // One line each, naming the scenario, plant and reason.
-std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec);
+std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec,
+                                        runs::ControllerKind shipped = runs::ControllerKind::kBsmc);
 
 // plot_dir: where traces for the plots and the PNGs go (the staging folder); the traces used
-// for plotting are written as <scenario>_<controller>.csv next to them.
+// for plotting are written as <scenario>_<controller>.csv next to them. final_spec holds the
+// shipped law's gains; other_gains, when given, are the gains tuned for the other law, with
+// which that law flies its rows (without them both laws fly final_spec's gains).
 Verification verify_design(const spec::Spec& final_spec, const std::string& design_json,
-                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir);
+                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir,
+                           runs::ControllerKind shipped = runs::ControllerKind::kBsmc,
+                           const ControllerGains<double>* other_gains = nullptr);
 
 }  // namespace rotorforge::cli

@@ -263,6 +263,9 @@ std::vector<KeyInfo> make_table() {
   t.push_back(block("tuning.bounds", "Override the table's tuning bounds, [min, max] per gain"));
   for (const char* g : {"c", "k", "rho", "k_bs", "eta", "integral", "boundary_layer", "command_filter.frequency"})
     t.push_back(list(std::string("tuning.bounds.") + g, "", 2, 0, 1e6, true, "as the gain", std::string("Bounds of ") + g));
+  t.push_back(boolean("tuning.compare_laws", "true",
+                      "design: also tune the other attitude law (k, eta, boundary_layer <-> k_bs) from the same start, "
+                      "budget and cost, and ship the lower (design/tuning/law_choice.hpp)"));
   t.push_back(boolean("tuning.ipopt", "true", "Refine NLopt's answer with Ipopt under the peak constraints"));
   t.push_back(integer("tuning.ipopt_iterations", "8", 0, 10000, "Ipopt iteration limit"));
   t.push_back(num("tuning.peak_tilt_limit", "0.8", 0, 1.57, true, "rad", "Ipopt constraint on the peak tilt"));

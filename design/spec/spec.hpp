@@ -58,6 +58,7 @@ struct TuningSettings {
   // Per tunable gain name: [min, max] (from the table, or the spec's tuning.bounds).
   std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
   bool ipopt = true;
+  bool compare_laws = true;  // design tunes both attitude laws and ships the lower cost
   int ipopt_iterations = 0;
   double peak_tilt_limit = 0, peak_rotor_speed_limit = 0;
   // Line of the tuning block's keys, for errors found after loading (0: unknown).

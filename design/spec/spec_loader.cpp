@@ -434,6 +434,7 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
     t.bounds.emplace_back(name, b);
   }
   t.ipopt = L.flag("tuning.ipopt");
+  t.compare_laws = L.flag("tuning.compare_laws");
   t.ipopt_iterations = static_cast<int>(L.number("tuning.ipopt_iterations"));
   t.peak_tilt_limit = L.number("tuning.peak_tilt_limit");
   t.peak_rotor_speed_limit = L.number("tuning.peak_rotor_speed_limit");

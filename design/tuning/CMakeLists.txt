@@ -12,6 +12,7 @@ add_library(rotorforge_tuning STATIC
   finite_differences.cpp
   ipopt_status.cpp
   ipopt_refinement.cpp
+  law_choice.cpp
   tuner.cpp
   tuning_output.cpp
   progress_line.cpp)

@@ -120,6 +120,19 @@ TEST(CliDesign, BuiltinSpecWritesEveryFileAndTheReportHoldsTheMetricsTable) {
   EXPECT_NE(report.find("| scenario | controller | plant | RMS position error [m]"), std::string::npos);
   EXPECT_NE(report.find("| paper-III | bsmc | rigid_body |"), std::string::npos);
   EXPECT_NE(report.find("Certificate** (Eigen, independent of the solver): passed"), std::string::npos);
+  // Both attitude laws were tuned, and the one that ships is the one design.json names.
+  EXPECT_NE(report.find("| bsmc | "), std::string::npos);
+  EXPECT_NE(report.find("| backstepping | "), std::string::npos);
+  const std::size_t table = report.find("### Attitude law");
+  ASSERT_NE(table, std::string::npos);
+  const std::size_t yes = report.find("| yes |", table);
+  ASSERT_NE(yes, std::string::npos);
+  const std::string row = report.substr(report.rfind('\n', yes) + 1, yes - report.rfind('\n', yes));
+  const std::string design = read_file(d.path() / "out/design.json");
+  const bool bsmc_shipped = row.rfind("| bsmc |", 0) == 0;
+  EXPECT_NE(design.find(bsmc_shipped ? "\"sliding_mode\"" : "\"backstepping\""), std::string::npos) << row;
+  // Chattering of the shipped switching function against the sign law's, at the same gains.
+  EXPECT_NE(report.find("### Chattering against the sign law"), std::string::npos);
   // Staging leftovers never remain.
   for (const auto& e : fs::directory_iterator(d.path() / "out"))
     EXPECT_NE(e.path().filename().string().rfind(".rotorforge-staging", 0), 0u) << e.path();

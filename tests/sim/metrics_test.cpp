@@ -58,6 +58,29 @@ TEST(Metrics, YawErrorIsWrappedSoAFullTurnIsNoError) {
   EXPECT_NEAR(m.rms_yaw_error, 0.02, 1e-12);
 }
 
+TEST(Metrics, YawTargetErrorIsMeasuredAgainstTheTrackedTargetNotTheReference) {
+  MetricsAccumulator acc({0.0, 1.0}, {});
+  Reference<double> r = hover_reference();
+  r.yaw = 1.0;  // far from the vehicle: the governor holds the target back
+  model::State x{};
+  x[kPsi] = 0.3;
+  x[kX] = 0.2;
+  for (int k = 0; k <= 10; ++k) acc.on_control_step(0.1 * k, 0.1, x, r, command(), 0.25);
+  Metrics m;
+  acc.finish(m, x, r);
+  EXPECT_NEAR(m.rms_yaw_error, 0.7, 1e-12);
+  EXPECT_NEAR(m.rms_yaw_target_error, 0.05, 1e-12);
+  // 11 samples of dt = 0.1 inside the window.
+  EXPECT_NEAR(m.yaw_target_ise, 11 * 0.1 * 0.05 * 0.05, 1e-12);
+  EXPECT_NEAR(m.position_ise, 11 * 0.1 * 0.04, 1e-12);
+  // Without a target (NaN) the reference is the target.
+  MetricsAccumulator plain({0.0, 1.0}, {});
+  for (int k = 0; k <= 10; ++k) plain.on_control_step(0.1 * k, 0.1, x, r, command());
+  Metrics p;
+  plain.finish(p, x, r);
+  EXPECT_NEAR(p.rms_yaw_target_error, 0.7, 1e-12);
+}
+
 TEST(Metrics, StatusBitsAreCountedAsFractionsOfTheControlSteps) {
   MetricsAccumulator acc({0.0, 10.0}, {});
   const Reference<double> r = hover_reference();

@@ -8,7 +8,8 @@ add_executable(rotorforge_tuning_tests
   finite_differences_test.cpp
   tuner_search_test.cpp
   tuner_failure_test.cpp
-  tuner_output_test.cpp)
+  tuner_output_test.cpp
+  law_choice_test.cpp)
 target_link_libraries(rotorforge_tuning_tests PRIVATE rotorforge_tuning rotorforge_cli GTest::gtest_main)
 target_include_directories(rotorforge_tuning_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorforge_tuning_tests PRIVATE ${ROTORFORGE_WARNINGS})

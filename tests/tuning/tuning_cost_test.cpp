@@ -12,11 +12,15 @@
 namespace rotorforge::tuning {
 namespace {
 
+// ise, itae: the position terms; the yaw-target terms are zero unless a test sets them.
 sim::Metrics flown(double ise, double itae = 0) {
   sim::Metrics m;
   m.scenario = "s";
-  m.integral_squared_error = ise;
-  m.itae = itae;
+  m.position_ise = ise;
+  m.position_itae = itae;
+  // The reference-yaw figures are not what the cost reads (see YawCountsAgainstTheTarget).
+  m.integral_squared_error = 1e3;
+  m.itae = 1e3;
   m.total_variation = {10, 20, 30, 40};
   m.saturation_fraction = 0.25;
   m.saturation_fraction_after_transient = 0.125;
@@ -49,6 +53,24 @@ TEST(TuningCost, TermsOfAStableRunAddUp) {
   EXPECT_DOUBLE_EQ(c.cost, 0.5 + 0.006 + 0.25);
   s.tracking = TrackingTerm::kItae;
   EXPECT_DOUBLE_EQ(scenario_cost(flown(0.5, 7.0), 20.0, s).tracking, 7.0);
+}
+
+TEST(TuningCost, YawCountsAgainstTheTargetTheLawTracksInMetresOfArc) {
+  CostSettings s;
+  s.chattering_weight = 0;
+  s.saturation_weight = 0;
+  s.yaw_length = 0.25;
+  sim::Metrics m = flown(0.5, 7.0);
+  m.yaw_target_ise = 2.0;
+  m.yaw_target_itae = 3.0;
+  // A large error against the raw reference (a yaw the governor keeps from the law) costs
+  // nothing; the error against the governed target weighs as (l e_psi)^2.
+  m.rms_yaw_error = 1.0;
+  EXPECT_DOUBLE_EQ(scenario_cost(m, 20.0, s).tracking, 0.5 + 0.0625 * 2.0);
+  s.tracking = TrackingTerm::kItae;
+  EXPECT_DOUBLE_EQ(scenario_cost(m, 20.0, s).tracking, 7.0 + 0.25 * 3.0);
+  s.yaw_length = 0;
+  EXPECT_DOUBLE_EQ(scenario_cost(m, 20.0, s).tracking, 7.0);
 }
 
 TEST(TuningCost, ADivergedRunCostsMoreThanThePenaltyAndMoreTheEarlierItDiverged) {
