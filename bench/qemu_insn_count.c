@@ -1,7 +1,12 @@
 /* A QEMU TCG plugin that counts the guest's executed instructions and, each time the guest
    executes the instruction at address `mark`, writes the count so far as one line to `out`:
 
-     qemu-system-arm ... -plugin ./libqemu_insn_count.so,mark=0x1234,out=counts.txt
+     qemu-system-arm ... -plugin ./libqemu_insn_count.so,mark=0x1234,out=counts.txt[,profile=pcs.txt]
+
+   With profile=FILE it also writes, at exit, one line "ADDRESS COUNT" per guest instruction
+   executed (hexadecimal address, times executed over the whole run): bench/target_profile.py
+   folds them into instructions per function with the ELF's symbol table, which says where
+   an update()'s instructions go.
 
    The target test brackets every update() with calls of rf_mark() (tests/target/firmware/
    replay_main.cpp); the difference of two lines is the instructions in between, counted
@@ -42,6 +47,15 @@ __attribute__((visibility("default"))) int qemu_plugin_version = 1;
 static uint64_t executed; /* one vCPU: the mps2 boards have a single core */
 static uint64_t mark_address = UINT64_MAX;
 static FILE* out;
+static FILE* profile;
+
+/* One counter per translated instruction (profile=): a translation block may be
+   translated again, so counters of one address are summed when written. */
+struct pc_count {
+  uint64_t vaddr, count;
+  struct pc_count* next;
+};
+static struct pc_count* pcs;
 
 static void on_mark(unsigned int vcpu_index, void* userdata) {
   (void)vcpu_index;
@@ -55,6 +69,15 @@ static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
   for (size_t i = 0; i < n; ++i) {
     struct qemu_plugin_insn* insn = qemu_plugin_tb_get_insn(tb, i);
     qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &executed, 1);
+    if (profile) {
+      struct pc_count* c = calloc(1, sizeof *c);
+      if (c) {
+        c->vaddr = qemu_plugin_insn_vaddr(insn);
+        c->next = pcs;
+        pcs = c;
+        qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &c->count, 1);
+      }
+    }
     if (qemu_plugin_insn_vaddr(insn) == mark_address) {
       qemu_plugin_register_vcpu_insn_exec_cb(insn, on_mark, QEMU_PLUGIN_CB_NO_REGS, NULL);
     }
@@ -65,6 +88,11 @@ static void on_exit_(qemu_plugin_id_t id, void* userdata) {
   (void)id;
   (void)userdata;
   if (out) fflush(out);
+  if (profile) {
+    for (const struct pc_count* c = pcs; c; c = c->next)
+      if (c->count) fprintf(profile, "%" PRIx64 " %" PRIu64 "\n", c->vaddr, c->count);
+    fclose(profile);
+  }
 }
 
 __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t* info,
@@ -74,8 +102,15 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
   for (int i = 0; i < argc; ++i) {
     if (strncmp(argv[i], "mark=", 5) == 0) mark_address = strtoull(argv[i] + 5, NULL, 0) & ~(uint64_t)1;
     else if (strncmp(argv[i], "out=", 4) == 0) path = argv[i] + 4;
+    else if (strncmp(argv[i], "profile=", 8) == 0) {
+      profile = fopen(argv[i] + 8, "w");
+      if (!profile) {
+        fprintf(stderr, "qemu_insn_count: cannot write %s\n", argv[i] + 8);
+        return -1;
+      }
+    }
     else {
-      fprintf(stderr, "qemu_insn_count: unknown argument %s (expected mark=ADDRESS, out=FILE)\n", argv[i]);
+      fprintf(stderr, "qemu_insn_count: unknown argument %s (expected mark=ADDRESS, out=FILE, profile=FILE)\n", argv[i]);
       return -1;
     }
   }
