@@ -58,7 +58,7 @@ template <class T>
 inline AttitudeErrors<T> attitude_errors(const T (&x)[12], const AttitudeTarget<T>& d,
                                          const T (&c)[3]) noexcept {
   const T two_pi = T(6.283185307179586);
-  AttitudeErrors<T> e{};
+  AttitudeErrors<T> e;  // every entry set below (no zero fill: a memset call on the target)
   for (int i = 0; i < 3; ++i) {
     T eps = d.angle[i] - x[2 * i];
     // The yaw error wrapped to [-pi, pi]; remainder returns eps unchanged inside that range,

@@ -16,6 +16,7 @@
 #define ROTORFORGE_RUNTIME_DESIRED_ATTITUDE_HPP
 
 #include <cmath>
+#include <limits>
 
 namespace rotorforge {
 
@@ -58,11 +59,20 @@ inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, T yaw, T max_tilt,
   }
   // Ahead of the branch below so that the compiler can fuse the pair into one sincos call.
   const T cp = std::cos(yaw), sp = std::sin(yaw);
-  // |v| scaled by its largest entry so that large finite entries do not overflow.
-  const T m = std::fmax(std::fabs(v2), std::fmax(std::fabs(v4), std::fabs(v6)));
-  if (m > T(0)) {
-    const T a = v2 / m, b = v4 / m, c = v6 / m;
-    d.thrust = m * std::sqrt(a * a + b * b + c * c);
+  // |v|: directly when the sum of squares is a normal number (every flight), else scaled by
+  // the largest entry so that large finite entries do not overflow (nor tiny ones vanish).
+  // Plain comparisons, not std::fmax: newlib's fmaxf classifies both arguments first, 60
+  // instructions per update on a Cortex-M4F for inputs already known to be finite.
+  const T sum = v2 * v2 + v4 * v4 + v6 * v6;
+  if (sum >= std::numeric_limits<T>::min() && sum <= std::numeric_limits<T>::max()) {
+    d.thrust = std::sqrt(sum);
+  } else {
+    const T a2 = std::fabs(v2), a4 = std::fabs(v4), a6 = std::fabs(v6);
+    const T m = a2 > a4 ? (a2 > a6 ? a2 : a6) : (a4 > a6 ? a4 : a6);
+    if (m > T(0)) {
+      const T a = v2 / m, b = v4 / m, c = v6 / m;
+      d.thrust = m * std::sqrt(a * a + b * b + c * c);
+    }
   }
   T sin_roll = d.thrust > T(0) ? (v2 * sp - v4 * cp) / d.thrust : T(0);
   // |sin_roll| <= 1 exactly; rounding may step past it.

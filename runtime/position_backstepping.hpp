@@ -71,7 +71,7 @@ class PositionBackstepping {
   }
 
   PositionLoop<T> compute(const T (&x)[12], const Reference<T>& r) const noexcept {
-    PositionLoop<T> out{};
+    PositionLoop<T> out;  // every entry set below (no zero fill: a memset call on the target)
     for (int j = 0; j < 3; ++j) {
       const T pos = x[kX + 2 * j], vel = x[kDX + 2 * j];
       const T rho_a = rho_[2 * j], rho_b = rho_[2 * j + 1];
