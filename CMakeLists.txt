@@ -32,6 +32,22 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# MPI for campaigns split over ranks (`rotorforge verify` under mpirun; docs/verification.md).
+# AUTO: used when found; ON: required; OFF: built without (the tool then refuses to run
+# under a launcher).
+set(ROTORFORGE_MPI AUTO CACHE STRING "Use MPI for verification campaigns: AUTO, ON or OFF")
+set_property(CACHE ROTORFORGE_MPI PROPERTY STRINGS AUTO ON OFF)
+set(ROTORFORGE_HAVE_MPI OFF)
+if(ROTORFORGE_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(ROTORFORGE_HAVE_MPI ON)
+elseif(ROTORFORGE_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+  set(ROTORFORGE_HAVE_MPI ${MPI_CXX_FOUND})
+elseif(NOT ROTORFORGE_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "ROTORFORGE_MPI must be AUTO, ON or OFF, not ${ROTORFORGE_MPI}")
+endif()
+message(STATUS "rotorforge: MPI campaigns ${ROTORFORGE_HAVE_MPI}")
 find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 
 # Warnings for everything we compile ourselves.

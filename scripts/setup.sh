@@ -20,6 +20,8 @@ packages=(
   gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib  # Cortex-M4F compile check of the header
   qemu-system-arm                    # runs the header on an emulated Cortex-M4F (tests/target)
   python3 python3-numpy python3-scipy python3-cvxopt  # benchmark comparisons
+  librandom123-dev                   # counter-based random streams of the Monte Carlo draws
+  libopenmpi-dev openmpi-bin         # verification campaigns split over MPI ranks (mpirun)
 )
 
 SUDO=""

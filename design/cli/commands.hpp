@@ -17,5 +17,6 @@ void register_lmi(CLI::App& app, GlobalOptions& g);
 void register_tune(CLI::App& app, GlobalOptions& g);
 void register_generate(CLI::App& app, GlobalOptions& g);
 void register_design(CLI::App& app, GlobalOptions& g);
+void register_verify(CLI::App& app, GlobalOptions& g);
 
 }  // namespace rotorforge::cli

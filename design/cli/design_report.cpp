@@ -186,6 +186,7 @@ std::string design_report_markdown(const DesignReport& r) {
   if (v.certificate_checked)
     o << "Observer certificate re-checked from design.json's own matrices: "
       << (v.certificate_passed ? "passed" : "FAILED: " + v.certificate_reason) << ".\n\n";
+  o << r.campaign;
   if (!v.plots.empty()) {
     o << "## Figures\n\n";
     for (const std::string& p : v.plots) o << "![" << p << "](" << p << ")\n\n";

@@ -23,6 +23,7 @@ struct DesignReport {
   Verification verification;
   std::string plausibility;              // the figures of design/runs/plausibility.hpp
   std::vector<std::string> unflyable;    // unflyable_runs() of the verification
+  std::string campaign;                  // the Monte Carlo section (design --verify-draws), Markdown
   double wall_time_s = 0;  // the one line that differs between identical runs
 };
 

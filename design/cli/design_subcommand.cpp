@@ -17,7 +17,9 @@
 #include "codegen/observer_from_spec.hpp"
 #include "design/cli/commands.hpp"
 #include "design/cli/common_options.hpp"
+#include "design/cli/campaign_report.hpp"
 #include "design/cli/design_verification.hpp"
+#include "design/cli/verify_campaign.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
@@ -45,6 +47,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     std::string spec, out;
     bool no_tune = false;
     bool allow_unflyable = false;
+    long verify_draws = 0;
     TuningOverrides overrides;
   };
   auto o = std::make_shared<Options>();
@@ -56,8 +59,12 @@ void register_design(CLI::App& app, GlobalOptions& g) {
   c->add_flag("--no-tune", o->no_tune, "Keep the spec's gains (skip tuning)");
   c->add_flag("--allow-unflyable", o->allow_unflyable,
               "Write the design even when a verification run diverges or asks beyond the rotor limits after the transient");
+  c->add_option("--verify-draws", o->verify_draws,
+                "Also run a Monte Carlo campaign of N draws (the spec's verification block) and report its pass rate");
   add_tuning_overrides(c, o->overrides);
   c->callback([o, &g]() {
+    if (o->verify_draws < 0)
+      throw InputError("", 0, "--verify-draws", "expected 0 (none) or more draws, got " + std::to_string(o->verify_draws));
     const auto t0 = std::chrono::steady_clock::now();
     auto say = [&](const std::string& line) {
       if (!g.quiet) std::cerr << "design: " << line << "\n";
@@ -155,6 +162,27 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     rep.unflyable = unflyable_runs(rep.verification, s);
     if (!rep.unflyable.empty()) {
       say("[4/5] verify: " + std::to_string(rep.unflyable.size()) + " runs are not flyable: " + rep.unflyable.front());
+    }
+    if (o->verify_draws > 0) {
+      // The campaign of `rotorforge verify` on the final gains, its files beside report.md.
+      spec::Spec campaign = final_spec;
+      campaign.verification.draws = o->verify_draws;
+      verify::CampaignSetup setup;
+      setup.spec = &campaign;
+      setup.observer = takeoff ? &*takeoff : nullptr;
+      setup.plant = s.plant;
+      setup.seed = campaign.verification.seed;
+      CampaignRunOptions ro;
+      ro.threads = s.tuning.threads;
+      ro.interactive = !g.quiet && ::isatty(STDERR_FILENO);
+      ro.quiet = true;
+      const CampaignRun run = run_campaign(setup, verify::ProcessGroup::single(), ro);
+      out.stage("campaign_draws.csv", run.draws_csv);
+      out.stage("campaign_summary.json", run.summary.dump(2) + "\n");
+      const std::vector<std::string> plots =
+          verify::plot_campaign(out.staging().string(), run.results, campaign.verification, "campaign_");
+      rep.campaign = campaign_report_markdown(run, campaign.verification, plots, "campaign_");
+      say("[4/5] verify: Monte Carlo campaign, " + campaign_summary_line(run));
     }
     if (rep.verification.certificate_checked && !rep.verification.certificate_passed)
       throw NoSolution("certificate", "the observer read back from design.json fails its certificate: " +

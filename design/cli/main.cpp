@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
 #ifdef ROTORFORGE_HAVE_DESIGN_COMMAND
   cli::register_design(app, g);
 #endif
+#ifdef ROTORFORGE_HAVE_VERIFY_COMMAND
+  cli::register_verify(app, g);
+#endif
   cli::register_completion(app);  // last: it lists the commands registered before it
   // A mistyped command would otherwise only be "A subcommand is required".
   if (const std::string msg = cli::unknown_command_message(app, argc, argv); !msg.empty()) {

@@ -12,6 +12,10 @@ VehicleParams<double> Scenario::plant_params(const VehicleParams<double>& nomina
     p.translational_drag[i] *= drag_scale;
   }
   p.mass *= mass_scale;
+  for (int i = 0; i < 4; ++i) {
+    p.rotor_thrust_coefficient[i] *= rotor_effectiveness[i];
+    p.rotor_drag_torque_coefficient[i] *= rotor_effectiveness[i];
+  }
   return p;
 }
 

@@ -12,6 +12,8 @@
 #include "design/sim/fault.hpp"
 #include "design/sim/noise.hpp"
 #include "design/sim/reference.hpp"
+#include "design/sim/sensor_noise.hpp"
+#include "design/sim/wind.hpp"
 
 namespace rotorforge::sim {
 
@@ -24,6 +26,11 @@ struct Scenario {
   std::array<double, 3> inertia_scale = {1, 1, 1};  // plant J / nominal J
   double mass_scale = 1.0;
   double drag_scale = 1.0;                 // rotational and translational drag
+  // Per rotor: the plant rotor's thrust and drag-torque coefficients over the nominal ones
+  // (a worn or mismatched propeller; the controller keeps the nominal rotors).
+  std::array<double, 4> rotor_effectiveness = {1, 1, 1, 1};
+  WindSpec wind;                           // mean wind and gusts through the drag
+  SensorNoiseSpec sensor_noise;            // noise on what the controller measures
   NoiseSpec noise;
   FaultSpec fault;                         // on the thrust channel
   bool control_filter = false;             // the paper's 8/(s+8) on U1..U3 (Fig. 5(b))

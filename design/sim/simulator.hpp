@@ -19,6 +19,8 @@
 #include "design/model/plant.hpp"
 #include "design/sim/metrics.hpp"
 #include "design/sim/scenario.hpp"
+#include "design/sim/sensor_noise.hpp"
+#include "design/sim/wind.hpp"
 #include "design/sim/trace.hpp"
 
 namespace rotorforge::sim {
@@ -68,6 +70,9 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
   constexpr bool kFault = detail::has_fault_estimate<Ctrl>::value;
   const model::Plant plant(sc.plant_params(nominal), opt.plant);
   BandLimitedNoise noise(sc.noise);
+  const bool windy = sc.wind.enabled(), noisy_sensors = sc.sensor_noise.enabled();
+  WindField wind(sc.wind, plant.params());
+  SensorNoise sensors(sc.sensor_noise);
   MetricsAccumulator acc(opt.window, sc.fault.step_times());
   acc.set_transient(opt.transient);
   const double w_max = std::isinf(opt.max_rotor_speed) ? opt.max_rotor_speed : opt.max_rotor_speed * opt.max_rotor_speed;
@@ -100,6 +105,7 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
       ref = evaluate(sc.reference, t);
       double xa[kStateSize];
       for (int i = 0; i < kStateSize; ++i) xa[i] = x[i];
+      if (noisy_sensors) sensors.corrupt(xa);
       cmd = ctrl.update(xa, ref);
       // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout).
       double unused[4];
@@ -134,6 +140,7 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     }
     if (k >= steps) break;
     noise.sample(t, in.acceleration_disturbance);
+    if (windy) wind.add_acceleration(t, in.acceleration_disturbance);
     in.thrust_fault = f;
     rk4_step(plant, in, opt.step, x);
     // Divergence is detected at the step it happens, with the time and the state.

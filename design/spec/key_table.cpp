@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "design/common/did_you_mean.hpp"
+#include "design/spec/verification_keys.hpp"
 #include "runtime/gains.hpp"
 
 namespace rotorforge::spec {
@@ -267,6 +268,8 @@ std::vector<KeyInfo> make_table() {
   t.push_back(str("codegen.namespace", "rotorforge_generated", "", "C++ namespace (an identifier, not a keyword)"));
   t.push_back(str("codegen.scalar", "double", "double|float", "Scalar type of the header"));
   t.push_back(str("codegen.header", "", "", "File name of the header (default <namespace>.hpp)"));
+
+  add_verification_keys(t);
 
   t.push_back(block("observer", "Fault-estimation observer (Section IV); its keys are listed in the observer table", T::kOpaque));
   return t;

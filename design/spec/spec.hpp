@@ -10,6 +10,7 @@
 
 #include "design/model/plant.hpp"
 #include "design/sim/scenario.hpp"
+#include "design/spec/verification_settings.hpp"
 #include "runtime/controller.hpp"
 
 namespace rotorforge::spec {
@@ -80,6 +81,7 @@ struct Spec {
   std::vector<sim::Scenario> scenarios;  // built-ins first, then the spec's (same name replaces)
   TuningSettings tuning;
   CodegenSettings codegen;
+  VerificationSettings verification;  // the campaign of `rotorforge verify`
   YAML::Node observer;  // the raw `observer:` block (null when absent), for the observer layer
   int observer_line = 0;
 

@@ -11,6 +11,7 @@
 #include "design/spec/key_table.hpp"
 #include "design/spec/reference_loader.hpp"
 #include "design/spec/spec.hpp"
+#include "design/spec/verification_loader.hpp"
 #include "design/model/authority.hpp"
 #include "runtime/rotor_geometry.hpp"
 
@@ -443,6 +444,8 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   s.codegen.scalar = L.text("codegen.scalar");
   s.codegen.header = L.text("codegen.header");
   if (s.codegen.header.empty()) s.codegen.header = s.codegen.name_space + ".hpp";
+
+  s.verification = load_verification(root, file, s.scenarios);
 
   if (const YAML::Node o = root["observer"]) {
     s.observer = o;

@@ -1,0 +1,76 @@
+#include "design/cli/campaign_report.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace rotorforge::cli {
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string distribution_text(const nlohmann::ordered_json& d) {
+  const std::string kind = d["distribution"].get<std::string>();
+  if (kind == "fixed") return "fixed " + fmt(d["value"].get<double>());
+  if (kind == "uniform") return "uniform [" + fmt(d["min"].get<double>()) + ", " + fmt(d["max"].get<double>()) + "]";
+  if (kind == "normal") return "normal (" + fmt(d["mean"].get<double>()) + ", " + fmt(d["stddev"].get<double>()) + ")";
+  return "truncated normal (" + fmt(d["mean"].get<double>()) + ", " + fmt(d["stddev"].get<double>()) + ") on [" +
+         fmt(d["min"].get<double>()) + ", " + fmt(d["max"].get<double>()) + "]";
+}
+
+}  // namespace
+
+std::string campaign_report_markdown(const CampaignRun& run, const spec::VerificationSettings& v,
+                                     const std::vector<std::string>& plots, const std::string& files_prefix) {
+  const nlohmann::ordered_json& s = run.summary;
+  std::ostringstream o;
+  std::string scenarios;
+  for (const std::string& n : v.scenarios) scenarios += (scenarios.empty() ? "" : ", ") + n;
+  o << "## Monte Carlo verification\n\n"
+    << s["draws"].get<long>() << " draws (seed " << s["seed"].get<std::uint64_t>() << ") of the plant, each flying "
+    << scenarios << " with the final gains; a draw passes when every scenario keeps its RMS position error within "
+    << fmt(v.max_rms_position_error) << " m, its largest error within " << fmt(v.max_position_error)
+    << " m, does not diverge and asks the rotors beyond their limits after the transient on at most "
+    << fmt(100 * v.max_saturation_after_transient) << " % of the steps (`rotorforge verify`, docs/verification.md).\n\n";
+  o << "**Pass rate " << fmt(100 * s["pass_rate"].get<double>(), "%.1f") << " %** (" << s["passed"].get<long>() << " of "
+    << s["draws"].get<long>() << "; 95 % Wilson interval " << fmt(100 * s["pass_rate_wilson_95"][0].get<double>(), "%.1f")
+    << " .. " << fmt(100 * s["pass_rate_wilson_95"][1].get<double>(), "%.1f") << " %). Failures by criterion: ";
+  const auto& f = s["failures_by_criterion"];
+  o << f["diverged"].get<long>() << " diverged, " << f["rms"].get<long>() << " RMS, " << f["max"].get<long>()
+    << " largest error, " << f["saturation"].get<long>() << " rotor limits.\n\n";
+  o << "| parameter | distribution |\n| --- | --- |\n";
+  // The parameters the campaign varies, and any fixed away from its nominal value.
+  const auto& table = spec::verification_parameters();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const spec::Distribution& d = v.parameters[i];
+    const spec::Distribution& nominal = table[i].default_distribution;
+    const bool at_nominal = d.kind == spec::Distribution::Kind::kFixed &&
+                            d.value == (nominal.kind == spec::Distribution::Kind::kFixed ? nominal.value : 1.0);
+    if (!at_nominal) o << "| " << table[i].key << " | " << distribution_text(s["parameters"][table[i].key]) << " |\n";
+  }
+  const auto& n = s["sensor_noise"];
+  o << "| sensor noise (std) | angle " << fmt(n["angle"].get<double>()) << " rad, rate " << fmt(n["rate"].get<double>())
+    << " rad/s, position " << fmt(n["position"].get<double>()) << " m, velocity " << fmt(n["velocity"].get<double>())
+    << " m/s |\n\n";
+  o << "| metric (worst scenario of a draw) | mean | p50 | p95 | p99 | max |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const char* m : {"rms_position_error", "max_position_error", "saturation_after_transient"}) {
+    const auto& p = s["percentiles"][m];
+    if (!p.contains("p50")) continue;
+    o << "| " << m << " | " << fmt(p["mean"].get<double>()) << " | " << fmt(p["p50"].get<double>()) << " | "
+      << fmt(p["p95"].get<double>()) << " | " << fmt(p["p99"].get<double>()) << " | " << fmt(p["max"].get<double>()) << " |\n";
+  }
+  o << "\nWorst draws by RMS error:";
+  for (const auto& w : s["worst_draws"]["rms_position_error"])
+    o << " " << w["draw"].get<long>() << " (" << fmt(w["value"].get<double>()) << " m)";
+  o << "; replay one with `rotorforge verify DESIGN.json --draw K -o DIR`. Every draw: [" << files_prefix
+    << "draws.csv](" << files_prefix << "draws.csv), summary: [" << files_prefix << "summary.json](" << files_prefix
+    << "summary.json).\n\n";
+  for (const std::string& p : plots) o << "![" << p << "](" << p << ")\n\n";
+  return o.str();
+}
+
+}  // namespace rotorforge::cli

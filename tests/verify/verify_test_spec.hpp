@@ -1,0 +1,44 @@
+// The built-in paper spec cut to short flights (3 s, window [1, 3] s) with a campaign block,
+// so that a campaign of a few draws runs in a second or two.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace rotorforge::testing {
+
+inline std::string replace_once(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t p = s.find(from);
+  if (p != std::string::npos) s.replace(p, from.size(), to);
+  return s;
+}
+
+// verification: the YAML of the block's body (indented by two spaces).
+inline std::string short_campaign_spec(const std::string& verification) {
+  std::ifstream f(std::filesystem::path(ROTORFORGE_SOURCE_DIR) / "examples/paper.yaml", std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string s = ss.str();
+  s = replace_once(s, "  duration: 20.0", "  duration: 3.0");
+  s = replace_once(s, "  window: [5.0, 20.0]", "  window: [1.0, 3.0]");
+  return s + "\nverification:\n" + verification;
+}
+
+// A campaign that exercises every kind of distribution, wind, gusts and sensor noise.
+inline const char* kMixedCampaign =
+    "  draws: 6\n"
+    "  seed: 7\n"
+    "  scenarios: [paper-I, paper-II]\n"
+    "  parameters:\n"
+    "    mass: {distribution: uniform, min: 0.9, max: 1.1}\n"
+    "    inertia_z: {distribution: truncated_normal, mean: 1.0, stddev: 0.2, min: 0.75, max: 1.45}\n"
+    "    drag: {distribution: normal, mean: 1.0, stddev: 0.1}\n"
+    "    rotor_effectiveness: {distribution: uniform, min: 0.95, max: 1.0}\n"
+    "    wind_speed: {distribution: uniform, min: 0.0, max: 3.0}\n"
+    "    gust_intensity: {distribution: fixed, value: 0.5}\n"
+    "    initial_position: {distribution: normal, mean: 0.0, stddev: 0.05}\n"
+    "    initial_attitude: {distribution: uniform, min: -0.02, max: 0.02}\n";
+
+}  // namespace rotorforge::testing
