@@ -13,9 +13,12 @@
 # 4. times `rotorforge tune` of the built-in spec with --threads 1 and 2;
 # 5. measures the float header on an emulated Cortex-M4F (bench/target_cost.sh: instructions
 #    per update() under QEMU, painted stack, code size);
-# 6. writes bench/RESULTS.md (bench/write_results.py) with the machine, its load, medians,
+# 6. times verification campaigns (bench/verify_campaign.sh: 1000 draws on 2 threads, the
+#    per-core rate, 2000 draws on 1 and 2 MPI ranks);
+# 7. writes bench/RESULTS.md (bench/write_results.py) with the machine, its load, medians,
 #    ratios and every target marked met / not met.
 # Environment: REPETITIONS (default 5), TUNE_REPETITIONS (default 1; 0 skips the tuning runs),
+# VERIFY_REPETITIONS (default 3; 0 skips the campaigns),
 # JOBS (build parallelism, default 2), PYTHON (default /usr/bin/python3).
 # To judge a change to a hot path, build before and after in two folders and compare them
 # with bench/ab_compare.py BUILD_A BUILD_B (alternating rounds, medians).
@@ -78,6 +81,12 @@ fi
 # The float header on an emulated Cortex-M4F: instructions, stack and code size per update()
 # (bench/target_cost.sh; skipped with a message without qemu-system-arm or arm-none-eabi).
 bash "$ROOT/bench/target_cost.sh" "$BUILD" "$OUT"
+
+# Verification campaigns: 1000 draws on 2 threads, per-core rate, MPI 2 ranks against 1
+# (bench/verify_campaign.sh; VERIFY_REPETITIONS, default 3, 0 skips).
+if [ "${VERIFY_REPETITIONS:-3}" -gt 0 ]; then
+  REPETITIONS=${VERIFY_REPETITIONS:-3} bash "$ROOT/bench/verify_campaign.sh" "$BUILD" "$OUT"
+fi
 
 uptime >"$OUT/load_after.txt"
 "$PYTHON" "$ROOT/bench/write_results.py" "$OUT" "$BUILD" "$ROOT/bench/RESULTS.md"

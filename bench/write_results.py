@@ -94,7 +94,83 @@ class Report:
         self.targets.append((name, measured, verdict))
 
 
+def verify_section(data, numpy_ns=None, own_table=True):
+    """RESULTS.md's section on verification campaigns (bench/verify_campaign.sh), as a Report
+    whose targets are also returned for the main table."""
+    r = Report()
+    med = lambda runs, key: statistics.median(x[key] for x in runs)
+    c = data["campaign_1000_threads_2"]
+    one = data["campaign_200_threads_1"]
+    wall = med(c, "wall_s")
+    rate_core = 200 * data["steps_per_draw"] / med(one, "cpu_s")
+    r.target("1000 draws x 20 s of paper-I-like flight on 2 cores <= 10 s wall", f"{wall:.1f} s", wall <= 10)
+    r.target(">= 4 M vehicle-steps/s per core in the batched engine (>= 1.5x the scalar closed loop)",
+             f"no batched (SIMD) engine: the scalar engine runs {rate_core / 1e6:.2f} M vehicle-steps/s per core "
+             "in a campaign", False)
+    if numpy_ns:
+        ns = 1e9 / rate_core
+        r.target(">= 2x the batched numpy loop per vehicle-step",
+                 f"{numpy_ns / ns:.2f}x ({ns:.0f} ns vs {numpy_ns:.0f} ns, scalar engine)", numpy_ns / ns >= 2)
+    if data["mpi"]:
+        w1, w2 = med(data["mpi_2000_ranks_1"], "wall_s"), med(data["mpi_2000_ranks_2"], "wall_s")
+        r.target("MPI: 2 ranks >= 1.8x one rank on 2 cores, 2000 draws", f"{w1 / w2:.2f}x ({w1:.1f} s vs {w2:.1f} s wall)",
+                 w1 / w2 >= 1.8)
+    else:
+        r.target("MPI: 2 ranks >= 1.8x one rank on 2 cores, 2000 draws", "not measured: no MPI build or no mpirun", None)
+    r.add("## Verification campaigns")
+    r.add()
+    r.add("Written by bench/verify_campaign.sh: `rotorforge verify` of the built-in design's campaign (paper-I, 20 s "
+          "at the 1 ms step: 20 000 controller updates and RK4 steps per draw; default distributions and sensor "
+          "noise), timed as a user runs it (process start, spec, simulation, files and plots), medians of "
+          f"{len(c)} runs. A vehicle-step is one controller update and one RK4 step of one draw. "
+          f"Load before: `{data['load_before']}`; after: `{data['load_after']}` (the machine is shared: wall times "
+          "carry the other processes' share).")
+    r.add()
+    if own_table:
+        r.table(["target", "measured", "verdict"], r.targets)
+    rows = [["1000 draws, --threads 2", f"{wall:.2f} s", f"{med(c, 'cpu_s'):.2f} s",
+             f"{1000 * data['steps_per_draw'] / wall / 1e6:.2f} M/s wall"],
+            ["200 draws, --threads 1", f"{med(one, 'wall_s'):.2f} s", f"{med(one, 'cpu_s'):.2f} s",
+             f"{rate_core / 1e6:.2f} M/s per core (CPU)"]]
+    if data["mpi"]:
+        for ranks in (1, 2):
+            runs = data[f"mpi_2000_ranks_{ranks}"]
+            rows.append([f"2000 draws, mpirun -np {ranks}, --threads 1", f"{med(runs, 'wall_s'):.2f} s",
+                         f"{med(runs, 'cpu_s'):.2f} s",
+                         f"{2000 * data['steps_per_draw'] / med(runs, 'wall_s') / 1e6:.2f} M/s wall"])
+    r.table(["run", "wall (median)", "CPU (median)", "vehicle-steps"], rows)
+    r.add("Every run: " + "; ".join(
+        f"{name}: " + ", ".join(f"{x['wall_s']:.2f}" for x in data[key]) + " s wall"
+        for name, key in (("1000 x 2 threads", "campaign_1000_threads_2"), ("200 x 1 thread", "campaign_200_threads_1"),
+                          ("MPI 1 rank", "mpi_2000_ranks_1"), ("MPI 2 ranks", "mpi_2000_ranks_2")) if data[key]) + ".")
+    r.add()
+    r.add("Not built: the batched engine (several draws per SIMD lane with the runtime law instantiated on a SIMD "
+          "type); the figures above are the scalar engine's.")
+    r.add()
+    return r
+
+
+def replace_verify_section(results_path, section):
+    """Puts the section into an existing RESULTS.md, in place of an older one or at the end."""
+    with open(results_path) as f:
+        text = f.read()
+    start = text.find("## Verification campaigns")
+    body = "\n".join(section.lines).rstrip() + "\n"
+    if start >= 0:
+        end = text.find("\n## ", start + 1)
+        text = text[:start] + body + ("\n" + text[end + 1:] if end >= 0 else "")
+    else:
+        text = text.rstrip() + "\n\n" + body
+    with open(results_path, "w") as f:
+        f.write(text)
+
+
 def main():
+    if sys.argv[1] == "--verify-section":
+        # bench/verify_campaign.sh alone: refresh that section only.
+        out_dir, results_path = sys.argv[2:4]
+        replace_verify_section(results_path, verify_section(load_json(os.path.join(out_dir, "verify_campaign.json"))))
+        return
     out_dir, build_dir, results_path = sys.argv[1:4]
     g = lambda name: load_json(os.path.join(out_dir, name))
     ctrl = medians(g("bench_controller.json"))
@@ -228,6 +304,13 @@ def main():
         r.target("Cortex-M4F: stack <= 512 B on every path", f"{stack:.0f} B", stack <= 512)
     else:
         r.target("Cortex-M4F (QEMU) instruction and stack budget", "not measured: bench/target_cost.sh did not run", None)
+
+    campaign = g("verify_campaign.json")
+    vsection = None
+    if campaign:
+        numpy_ns = numpy_b["seconds_per_vehicle_step"] * 1e9 if numpy_b else None
+        vsection = verify_section(campaign, numpy_ns, own_table=False)
+        r.targets.extend(vsection.targets)
 
     r.add("## Targets")
     r.add()
@@ -389,6 +472,9 @@ def main():
               f"commands bit-identical; the largest differences used at most "
               f"{100 * max(v['max_ratio'] for v in f.values()):.1f} % of their bound (docs/codegen.md).")
         r.add()
+
+    if vsection:
+        r.lines.extend(vsection.lines)
 
     with open(results_path, "w") as f:
         f.write("\n".join(r.lines).rstrip() + "\n")

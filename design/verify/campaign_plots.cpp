@@ -97,7 +97,7 @@ std::vector<std::string> plot_campaign(const std::string& dir, const std::vector
                                                  "diverged ones at the top)") << "\n"
       << "set xlabel " << report::gp_quote(name) << "\nset ylabel 'RMS position error [m]'\n"
       << "set yrange [0:" << top << "]\n"
-      << "set arrow from graph 0," << crit << " to graph 1," << crit << " nohead lc rgb 'red' dt 2\n"
+      << "set arrow from graph 0, first " << crit << " to graph 1, first " << crit << " nohead lc rgb 'red' dt 2\n"
       << "plot " << data << " every ::1 using " << column << ":(column(2) == 1 ? column(4) : NaN) with points pt 7 ps 0.5 "
       << "lc rgb '#4a7ab5' title 'passed', " << data << " every ::1 using " << column
       << ":(column(2) == 0 ? column(4) : NaN) with points pt 2 ps 1.2 lc rgb 'red' title 'failed'\n";
