@@ -4,8 +4,9 @@
 
 #include "codegen/design_file.hpp"
 #include "design/cli/common_options.hpp"
+#include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
-#include "design/common/output_dir.hpp"
+#include "design/common/limits.hpp"
 
 namespace rotorforge::cli {
 
@@ -65,7 +66,7 @@ VerifyInput load_verify_input(const std::string& input, const std::string& spec_
   if (!input.empty()) {
     std::error_code ec;
     if (std::filesystem::is_directory(input, ec)) throw InputError(input, 0, "SPEC", "is a folder, not a spec or design.json");
-    text = read_text_file(input, "SPEC");
+    text = read_bounded(input, limits::kMaxDesignJsonBytes, "SPEC", "kMaxDesignJsonBytes");
     design = ends_with_json(input) || codegen::looks_like_design_json(text);
   }
   if (!design) {
