@@ -246,6 +246,12 @@ TEST(ResourceLimits, ObserverStateCountIsBoundedBeforeTheSolve) {
     EXPECT_EQ(r.code, 2) << n << r.err;
     EXPECT_NE(r.err.find("observer.A"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("kMaxObserverStates"), std::string::npos) << r.err;
+    // The same bound for matrices given to lmi --check.
+    d.write("check.json", "{\"A\": " + rows(n, n, -1) + ", \"C\": " + rows(n, n, 1) + ", \"E\": " + rows(n, 1, 1) + "}");
+    const CliResult c = run_cli("lmi --check " + d.str() + "/check.json");
+    EXPECT_EQ(c.code, 2) << n << c.err;
+    EXPECT_NE(c.err.find("check.json: A"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("kMaxObserverStates"), std::string::npos) << c.err;
   }
   EXPECT_FALSE(fs::exists(d.path() / "out"));
 }
@@ -289,7 +295,11 @@ TEST(GeneratedCode, NumbersThatUnderflowOrOverflowFloatAreRefusedNamingTheValue)
     EXPECT_NE(r.err.find(x.field), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(x.value), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("underflows float"), std::string::npos) << r.err;
+    // The same through --scalar float on a double spec; as double it generates.
     const fs::path dbl = d.write("g.yaml", x.yaml);
+    const CliResult o = run_cli("-q generate " + dbl.string() + " --scalar float -o " + d.str() + "/out");
+    EXPECT_EQ(o.code, 2) << x.yaml << o.err;
+    EXPECT_NE(o.err.find(x.field), std::string::npos) << o.err;
     EXPECT_EQ(run_cli("-q generate " + dbl.string() + " -o " + d.str() + "/double").code, 0) << x.yaml;
   }
   EXPECT_FALSE(fs::exists(d.path() / "out"));
