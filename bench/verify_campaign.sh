@@ -31,7 +31,7 @@ for i in $(seq "$REPETITIONS"); do
   single+=("$(timed "$exe" verify -q --draws 200 --threads 1 -o "$work/s$i")")
 done
 have_mpi=0
-if command -v mpirun >/dev/null && [ -f "$BUILD/CMakeCache.txt" ] && grep -q "^MPI_CXX_FOUND:BOOL=TRUE" "$BUILD/CMakeCache.txt"; then
+if command -v mpirun >/dev/null && [ -f "$BUILD/CMakeCache.txt" ] && grep -q "^MPI_CXX_LIB_NAMES:STRING=.\+" "$BUILD/CMakeCache.txt" && ! grep -q "^ROTORFORGE_MPI:STRING=OFF" "$BUILD/CMakeCache.txt"; then
   have_mpi=1
   mpi=(mpirun --oversubscribe)
   if [ "$(id -u)" -eq 0 ]; then mpi+=(--allow-run-as-root); fi

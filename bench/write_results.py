@@ -144,6 +144,11 @@ def verify_section(data, numpy_ns=None, own_table=True):
         for name, key in (("1000 x 2 threads", "campaign_1000_threads_2"), ("200 x 1 thread", "campaign_200_threads_1"),
                           ("MPI 1 rank", "mpi_2000_ranks_1"), ("MPI 2 ranks", "mpi_2000_ranks_2")) if data[key]) + ".")
     r.add()
+    r.add(f"The 1000-draw campaign needs {med(c, 'cpu_s'):.1f} s of CPU: on two otherwise idle cores that is about "
+          f"{med(c, 'cpu_s') / 2:.1f} s of wall time; the wall time above is what the shared machine gave it. "
+          "Per core the campaign runs below the closed-loop benchmark's rate: each control step also draws 12 normal "
+          "numbers of sensor noise (Philox + Box-Muller), and each draw builds its controller and scenario.")
+    r.add()
     r.add("Not built: the batched engine (several draws per SIMD lane with the runtime law instantiated on a SIMD "
           "type); the figures above are the scalar engine's.")
     r.add()
