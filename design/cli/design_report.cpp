@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/common/text_checks.hpp"
 #include "design/report/metrics_table.hpp"
@@ -126,6 +127,18 @@ void tuning_section(std::ostringstream& o, const tuning::TuningResult& t, const 
   if (!plot.empty()) o << "![tuning convergence](" << plot << ")\n\n";
 }
 
+// Which attitude law ships, and the tuned cost of each (law_choice.hpp).
+void law_section(std::ostringstream& o, const tuning::LawChoice& c) {
+  o << "### Attitude law\n\n" << c.reason << "\n\n| law | cost at the start gains | tuned cost | evaluations | wall time [s] | "
+       "shipped |\n| --- | ---: | ---: | ---: | ---: | --- |\n";
+  for (std::size_t i = 0; i < c.results.size(); ++i) {
+    const tuning::TuningResult& t = c.results[i];
+    o << "| " << runs::to_string(t.controller) << " | " << num(t.start.cost) << " | " << num(t.final.cost) << " | "
+      << t.evaluations << " | " << num(t.wall_time_s, "%.1f") << " | " << (i == c.chosen ? "yes" : "no") << " |\n";
+  }
+  o << "\nThe verification below flies each law with its own tuned gains.\n\n";
+}
+
 void gains_section(std::ostringstream& o, const spec::Spec& s, const ControllerGains<double>& g,
                    const tuning::TuningResult* t) {
   auto list = [](const double* v, int n) {
@@ -157,6 +170,7 @@ std::string design_report_markdown(const DesignReport& r) {
   if (!r.plausibility.empty()) o << "### Plausibility\n\n```\n" << r.plausibility << "```\n\n";
   if (r.observer) observer_section(o, *r.observer);
   if (r.tuning) tuning_section(o, *r.tuning, r.convergence_plot);
+  if (r.laws && r.laws->results.size() > 1) law_section(o, *r.laws);
   else o << "## Tuning\n\nSkipped (`--no-tune`): the spec's gains are the design's.\n\n";
   gains_section(o, s, r.tuning ? r.tuning->gains : s.controller.gains, r.tuning);
 
@@ -166,6 +180,17 @@ std::string design_report_markdown(const DesignReport& r) {
     << num(s.simulation.window[0]) << ", " << num(s.simulation.window[1]) << "] s. " << v.diverged_runs << " of "
     << v.rows.size() << " runs diverged.\n\n"
     << report::metrics_table(v.rows) << "\n";
+  if (!v.chattering.empty()) {
+    o << "### Chattering against the sign law\n\nTotal variation of U1..U3 over the window (each axis over its torque "
+         "authority), the shipped switching function (`"
+      << switching_name(s.controller.switching)
+      << "`) against the sign law of (19) at the same gains, design plant:\n\n| scenario | shipped | sign | ratio |\n"
+         "| --- | ---: | ---: | ---: |\n";
+    for (const ChatteringRow& c : v.chattering)
+      o << "| " << c.scenario << " | " << num(c.shipped) << " | " << num(c.sign) << " | " << num(100 * c.ratio(), "%.3g")
+        << " % |\n";
+    o << "\n";
+  }
   if (!v.faults.empty()) {
     o << "### Fault estimation (Section V.B)\n\n| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
          "settling times [s] |\n| --- | --- | ---: | ---: | ---: | --- |\n";

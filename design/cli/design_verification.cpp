@@ -7,6 +7,7 @@
 #include "design/lmi/certificate.hpp"
 #include "design/lmi/observer_problem.hpp"
 #include "design/report/trajectory_plots.hpp"
+#include "design/tuning/tuner.hpp"
 
 namespace rotorforge::cli {
 
@@ -39,11 +40,48 @@ bool plotted(const spec::Spec& s, const sim::Scenario& sc) {
   return s.text.find("name: " + name) != std::string::npos;
 }
 
+bool in_tuning_set(const spec::Spec& s, const std::string& name) {
+  for (const std::string& n : s.tuning.scenarios)
+    if (n == name) return true;
+  return false;
+}
+
+double scaled_variation(const sim::Metrics& m, const std::array<double, 3>& authority) {
+  double tv = 0;
+  for (int i = 0; i < 3; ++i) tv += m.total_variation[i] / authority[i];
+  return tv;
+}
+
+// The sliding-mode runs of the noise-free tuning scenarios flown once more with sign
+// switching: how much of the sign law's chattering the shipped switching function leaves.
+std::vector<ChatteringRow> chattering_against_sign(const spec::Spec& final_spec, const std::vector<sim::Metrics>& rows) {
+  std::vector<ChatteringRow> out;
+  if (final_spec.controller.switching == Switching::kSign) return out;
+  spec::Spec sign_spec = final_spec;
+  sign_spec.controller.switching = Switching::kSign;
+  const std::array<double, 3> a = tuning::chattering_scale(final_spec);
+  for (const sim::Metrics& m : rows) {
+    if (m.controller != "bsmc" || m.plant != model::to_string(model::PlantModel::kDesign)) continue;
+    const sim::Scenario* sc = sim::find_scenario(final_spec.scenarios, m.scenario);
+    if (!sc || sc->noise.enabled || sc->plant || !in_tuning_set(final_spec, m.scenario)) continue;
+    runs::RunOptions ro;
+    ro.controller = runs::ControllerKind::kBsmc;
+    ro.plant = model::PlantModel::kDesign;
+    const sim::SimulationResult r = runs::run_scenario(sign_spec, *sc, ro);
+    out.push_back({m.scenario, scaled_variation(m, a), scaled_variation(r.metrics, a)});
+  }
+  return out;
+}
+
 }  // namespace
 
 Verification verify_design(const spec::Spec& final_spec, const std::string& design_json,
-                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir) {
+                           const runs::TakeoffObserverGains* observer, const std::string& plot_dir,
+                           runs::ControllerKind shipped, const ControllerGains<double>* other_gains) {
   Verification v;
+  spec::Spec other_spec = final_spec;
+  if (other_gains) other_spec.controller.gains = *other_gains;
+  auto spec_for = [&](runs::ControllerKind k) -> const spec::Spec& { return k == shipped ? final_spec : other_spec; };
   for (const sim::Scenario& sc : final_spec.scenarios) {
     std::vector<report::TraceFile> traces;
     for (model::PlantModel plant : {model::PlantModel::kDesign, model::PlantModel::kRigidBody}) {
@@ -57,7 +95,7 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
         ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? observer : nullptr;
         const std::string csv = sc.name + "_" + runs::to_string(k) + ".csv";
         if (ro.record_trace) ro.trace_file = trace_path(plot_dir, csv);
-        const sim::SimulationResult r = runs::run_scenario(final_spec, sc, ro);
+        const sim::SimulationResult r = runs::run_scenario(spec_for(k), sc, ro);
         v.rows.push_back(r.metrics);
         if (r.metrics.divergence.diverged) ++v.diverged_runs;
         if (ro.record_trace) traces.push_back({k == runs::ControllerKind::kBsmc ? "BSMC" : "standard backstepping", csv});
@@ -68,6 +106,8 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
     for (const std::string& f : report::plot_trajectories(plot_dir, sc.name, sc.name + ": " + sc.description, traces, ps))
       v.plots.push_back(f);
   }
+
+  v.chattering = chattering_against_sign(spec_for(runs::ControllerKind::kBsmc), v.rows);
 
   // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
   if (observer) {
@@ -113,10 +153,10 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
   return v;
 }
 
-std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec) {
+std::vector<std::string> unflyable_runs(const Verification& v, const spec::Spec& spec, runs::ControllerKind shipped) {
   std::vector<std::string> out;
   for (const sim::Metrics& m : v.rows) {
-    if (m.controller != "bsmc") continue;
+    if (m.controller != runs::to_string(shipped)) continue;
     bool in_set = false;
     for (const std::string& n : spec.tuning.scenarios) in_set = in_set || n == m.scenario;
     if (!in_set) continue;

@@ -251,7 +251,12 @@ std::vector<KeyInfo> make_table() {
                   "Give the y channel the x channel's gains (pitch = roll, rho3/rho4 = rho1/rho2); auto: when the "
                   "vehicle is the same in x and y"));
   t.push_back(str("tuning.aggregate", "mean", "mean|worst|mean+worst", "How scenario costs combine"));
-  t.push_back(str("tuning.cost", "ise", "ise|itae", "Tracking term: int(|e_p|^2 + e_psi^2) dt or ITAE"));
+  t.push_back(str("tuning.cost", "ise", "ise|itae",
+                  "Tracking term: int(|e_p|^2 + (l e_psi)^2) dt or ITAE int(t (|e_p| + l |e_psi|)) dt over the window, "
+                  "e_psi against the yaw target the law tracks (the yaw governor's)"));
+  t.push_back(num("tuning.yaw_length", "0", 0, 1e3, false, "m",
+                  "l, the length that turns yaw error into the tracking term's metres (the arc at radius l); "
+                  "0: the vehicle's arm length"));
   t.push_back(num("tuning.chattering_weight", "1e-3", 0, 1e6, false, "",
                   "lambda, weight of the total variation of U1..U3 per step relative to the torque authority"));
   t.push_back(num("tuning.saturation_weight", "1.0", 0, 1e6, false, "",
@@ -261,6 +266,9 @@ std::vector<KeyInfo> make_table() {
   t.push_back(block("tuning.bounds", "Override the table's tuning bounds, [min, max] per gain"));
   for (const char* g : {"c", "k", "rho", "k_bs", "eta", "integral", "boundary_layer", "command_filter.frequency"})
     t.push_back(list(std::string("tuning.bounds.") + g, "", 2, 0, 1e6, true, "as the gain", std::string("Bounds of ") + g));
+  t.push_back(boolean("tuning.compare_laws", "true",
+                      "design: also tune the other attitude law (k, eta, boundary_layer <-> k_bs) from the same start, "
+                      "budget and cost, and ship the lower (design/tuning/law_choice.hpp)"));
   t.push_back(boolean("tuning.ipopt", "true", "Refine NLopt's answer with Ipopt under the peak constraints"));
   t.push_back(integer("tuning.ipopt_iterations", "8", 0, 10000, "Ipopt iteration limit"));
   t.push_back(num("tuning.peak_tilt_limit", "0.8", 0, 1.57, true, "rad", "Ipopt constraint on the peak tilt"));
