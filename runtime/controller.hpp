@@ -87,7 +87,8 @@ struct ControllerDiagnostics {
   T requested_rotor_speed_squared[4];  // before the rotor limits
   bool rotor_saturated;
   AllocationResult allocation;         // what the allocation gave up
-  Reference<T> reference;              // the reference tracked (after the ramp-in)
+  bool ramping;                         // the ramp-in ran at this sample
+  Reference<T> reference;              // the ramp-in's reference when ramping (else not updated)
   T gyro_speed;                        // varpi used in the drift terms
 };
 
@@ -149,8 +150,12 @@ class Controller {
     ControllerDiagnostics<T>& d = diagnostics_;
     std::uint32_t status = copied ? bounded.status : kStatusOk;
     d.gyro_speed = mixer_.gyro_speed(last_rotor_speed_squared_);
-    d.reference = ramp_.apply(x, copied ? bounded.reference : r_in, model_.gravity);
-    const Reference<T>& r = d.reference;
+    // The ramp-in's blended reference while it runs; afterwards (and without a ramp-in) the
+    // given reference itself, not a copy of it (12 words a sample on a microcontroller).
+    const Reference<T>& given = copied ? bounded.reference : r_in;
+    d.ramping = ramp_.active();
+    if (d.ramping) d.reference = ramp_.apply(x, given, model_.gravity);
+    const Reference<T>& r = d.ramping ? d.reference : given;
 
     d.position = position_.compute(x, r);
     const T* v = d.position.virtual_control;

@@ -8,9 +8,9 @@
 //     with --bit-identical (both sides built with fixed_trig.c), every bit is equal.
 // --counts reads the instruction counts of the QEMU plugin (bench/qemu_insn_count.c): one
 // cumulative count per call of rf_mark(), the calibration pairs first; --budget then also
-// requires a median of at most 1800 instructions per update() on the flight (the law with the
-// prioritised allocation, the yaw governor, the ramp-in and the robustness terms; the law of the
-// paper alone took 1412), no case above
+// requires a median of at most 1500 instructions per update() on the flight (the law with the
+// prioritised allocation, the yaw governor, the ramp-in and the robustness terms; bench/
+// target_profile.py says where they go), no case above
 // twice that median, and at most 512 B of stack on every case. --summary writes the figures
 // (JSON). Exit 0 when everything holds, 1 when something does not, 2 on unreadable input or a
 // design the bound does not cover.
@@ -319,8 +319,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "compare_target: --budget needs --counts\n");
       return 2;
     }
-    budget_ok = flight_median <= 1800 && worst <= 2 * flight_median && worst_stack <= 512;
-    std::printf("budget (median <= 1800, worst <= 2 x median, stack <= 512 B): %s (worst: case %ld, %.0f)\n",
+    budget_ok = flight_median <= 1500 && worst <= 2 * flight_median && worst_stack <= 512;
+    std::printf("budget (median <= 1500, worst <= 2 x median, stack <= 512 B): %s (worst: case %ld, %.0f)\n",
                 budget_ok ? "met" : "NOT met", worst_case, worst);
   }
   if (!opt.summary.empty()) {
