@@ -21,7 +21,10 @@ std::string random_text(std::mt19937& rng, const std::string& alphabet, std::siz
   return s;
 }
 
-const std::string kHostileText = std::string("abcXYZ019_.+-/\\ `'\"$@!|*[]()<>#&;:\n\r\t\x1b\x7f", 46) + std::string(1, '\0');
+// Every character class a name or description must refuse, and a NUL; the length comes from
+// the array, so the string holds exactly these characters.
+constexpr char kHostileChars[] = "abcXYZ019_.+-/\\ `'\"$@!|*[]()<>#&;:\n\r\t\x1b\x7f";
+const std::string kHostileText = std::string(kHostileChars, sizeof kHostileChars - 1) + std::string(1, '\0');
 
 TEST(TextChecks, NamesAreExactlyThePlainFileNameSubset) {
   std::mt19937 rng(7);
