@@ -7,7 +7,7 @@ add_custom_command(
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   DEPENDS ${ROTORFORGE_PAPER_SPEC} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding examples/paper.yaml")
-add_library(rotorforge_spec STATIC key_table.cpp spec_loader.cpp reference_loader.cpp vehicle_presets.cpp
+add_library(rotorforge_spec STATIC key_table.cpp spec_loader.cpp single_document.cpp reference_loader.cpp vehicle_presets.cpp
             vehicle_plausibility.cpp verification_keys.cpp verification_loader.cpp ${EMBED_OUT})
 target_include_directories(rotorforge_spec PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorforge_spec PUBLIC rotorforge_sim yaml-cpp)

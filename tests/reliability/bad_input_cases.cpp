@@ -126,6 +126,8 @@ std::vector<BadInputCase> make_cases() {
   std::vector<BadInputCase> c = {
       // --- the spec: syntax, types, keys ----------------------------------------------------
       {"MalformedYamlFlow", sim, spec("vehicle:\n  mass: [1\n"), 2, {"bad.yaml:3: (syntax)", "malformed YAML"}},
+      // yaml-cpp 0.7's LoadAll loops (and allocates) forever on a stray `,` at the top level.
+      {"StrayFlowIndicator", sim, spec(",a]\n"), 2, {"bad.yaml:1: (syntax)", "outside any [ ] or { } list"}},
       {"MalformedYamlIndentation", sim, spec("vehicle:\n  mass: 2\n mass: 3\n"), 2, {"bad.yaml:3: (syntax)"}},
       {"WrongTypeNumber", sim, spec("vehicle:\n  mass: heavy\n"), 2, {"bad.yaml:2: vehicle.mass", "expected a number"}},
       {"WrongTypeBlock", sim, spec("vehicle: 3\n"), 2, {"bad.yaml:1: vehicle", "expected a block of keys"}},

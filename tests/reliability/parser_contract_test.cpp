@@ -141,6 +141,7 @@ TEST(ParserContract, HostileYaml) {
       "{",
       "- - - -\n",
       "\t\tvehicle:\n",
+      ",\n", ",a]\n", "]\nvehicle: {}\n", "}\n",                      // stray flow indicators (LoadAll looped)
   };
   for (std::size_t i = 0; i < texts.size(); ++i)
     EXPECT_EQ(load_spec_and_observer(texts[i], "fuzz.yaml"), "") << "text " << i << ": " << texts[i].substr(0, 80);

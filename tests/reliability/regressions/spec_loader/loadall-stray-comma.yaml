@@ -1,0 +1,2 @@
+,ehicia4]
+  arm_length.5:2 0
