@@ -38,6 +38,7 @@ ControllerConfig<T> cast_config(const ControllerConfig<double>& d) {
   for (int j = 0; j < 6; ++j) c.gains.rho[j] = static_cast<T>(d.gains.rho[j]);
   c.gains.boundary_layer = static_cast<T>(d.gains.boundary_layer);
   c.gains.filter_frequency = static_cast<T>(d.gains.filter_frequency);
+  c.gains.feedforward_frequency = static_cast<T>(d.gains.feedforward_frequency);
   c.gains.filter_damping = static_cast<T>(d.gains.filter_damping);
   c.gains.control_filter_bandwidth = static_cast<T>(d.gains.control_filter_bandwidth);
   c.switching = d.switching;

@@ -22,7 +22,8 @@
 namespace rotorforge::codegen {
 
 constexpr const char* kDesignFormat = "rotorforge-design";
-constexpr int kDesignFormatVersion = 3;  // 2: rotor layout, limits and robustness terms; 3: motors
+constexpr int kDesignFormatVersion = 4;  // 2: rotor layout, limits and robustness terms; 3: motors;
+                                         // 4: the feedforward filter (gain command_filter.feedforward_frequency)
 
 std::string write_design_json(const Design& d);
 

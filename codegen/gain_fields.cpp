@@ -16,6 +16,8 @@ const std::vector<GainField>& gain_fields() {
        [](G& g) { return &g.control_filter_bandwidth; }},
       {"eta", "eta", 3, [](G& g) { return g.eta; }},
       {"integral", "integral", 3, [](G& g) { return g.integral; }},
+      {"command_filter.feedforward_frequency", "feedforward_frequency", 1,
+       [](G& g) { return &g.feedforward_frequency; }},
   };
   return fields;
 }

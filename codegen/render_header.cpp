@@ -65,6 +65,7 @@ void float_problems(const Design& d, const std::string& source) {
   for (int i = 0; i < 6; ++i) check("controller.rho[" + std::to_string(i) + "]", g.rho[i]);
   check("controller.boundary_layer", g.boundary_layer);
   check("controller.command_filter.frequency", g.filter_frequency);
+  check("controller.command_filter.feedforward_frequency", g.feedforward_frequency);
 }
 
 void validate(const Design& d, const std::string& source) {

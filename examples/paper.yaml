@@ -43,7 +43,7 @@ controller:                           # Section III; starting gains for the tune
   k_bs: [12.5, 12.5, 5.5]             # standard backstepping, for comparison
   switching: saturation               # sign (as printed) | saturation | tanh
   boundary_layer: 0.021
-  command_filter: {frequency: 10.0, damping: 1.0}
+  command_filter: {frequency: 3.1, damping: 1.0, feedforward_frequency: 50}   # the rest / the reference's own angle
   desired_angle: raw                  # attitude error on the raw desired angle, as the paper's text
   tilt_yaw: measured
   yaw_governor: {acceleration: 0.1, frequency: 1.1}   # a third of the yaw authority, runtime/yaw_governor.hpp
@@ -60,7 +60,7 @@ tuning:
   scenarios: [paper-I, paper-I-offset, paper-II, paper-II-filtered, paper-III]   # with an initial offset, so the reaching phase counts
   monte_carlo: 2
   aggregate: mean
-  parameters: [c, eta, rho, integral, command_filter.frequency]
+  parameters: [c, eta, rho, integral, command_filter.frequency, command_filter.feedforward_frequency]
 
 observer:                             # Section IV, take-off fault estimation
   model: takeoff                      # (58)-(60) with ERRATA item 12; takeoff-printed for (59) as printed

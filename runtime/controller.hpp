@@ -16,6 +16,14 @@
 //      second order differential filters", after (13))
 //      With acceleration limits, the command filters and the yaw governor (yaw_governor.hpp)
 //      never ask for more angular acceleration than the rotors give.
+//      Feedforward split (gains.feedforward_frequency > 0): the desired angle is the sum of
+//      the angle the reference alone asks for (step 2 on the position loop's feedforward
+//      v, every error zero) and the rest, each with its own filter, the derivatives summed.
+//      The reference's part is smooth (no measured velocity in it), so its filter can be fast
+//      and its derivatives nearly exact; the rest carries the measured velocities, whose
+//      derivatives are the process noise of scenario III, and keeps the slow filter. With one
+//      filter a fast filter differentiates that noise into torque (scenario III diverges) and
+//      a slow one lags the helix (millimetres of tracking error).
 //   4. attitude law: sliding mode (43) (with the optional proportional reaching term) or the
 //      standard backstepping law
 //   5. optional b/(s+b) filter on U1..U3 (Section V, Fig. 5(b))
@@ -118,6 +126,9 @@ class Controller {
     pitch_filter_.configure(g.filter_frequency, g.filter_damping, config.sample_period);
     roll_filter_.set_acceleration_limit(config.acceleration_limit[0]);
     pitch_filter_.set_acceleration_limit(config.acceleration_limit[1]);
+    feedforward_ = g.feedforward_frequency > T(0) && std::isfinite(g.feedforward_frequency);
+    roll_reference_filter_.configure(g.feedforward_frequency, g.filter_damping, config.sample_period);
+    pitch_reference_filter_.configure(g.feedforward_frequency, g.filter_damping, config.sample_period);
     yaw_governor_.configure(config.acceleration_limit[2], config.yaw_governor_frequency, config.sample_period);
     control_filter_.configure(g.control_filter_bandwidth, config.sample_period);
     singular_limit_ = T(1.5707963267948966) - kSingularAttitudeMargin;
@@ -167,8 +178,18 @@ class Controller {
                                  config_.min_vertical_acceleration);
     if (d.desired.clamped) status |= kStatusAttitudeClamped;
 
-    const FilteredCommand<T> roll = roll_filter_.update(d.desired.roll);
-    const FilteredCommand<T> pitch = pitch_filter_.update(d.desired.pitch);
+    FilteredCommand<T> roll, pitch;
+    if (feedforward_) {
+      T v_ref[3];
+      position_.feedforward(r, v_ref);
+      const DesiredAttitude<T> ref = desired_attitude(v_ref[0], v_ref[1], v_ref[2], d.desired.yaw,
+                                                      config_.max_tilt, config_.min_vertical_acceleration);
+      roll = sum(roll_reference_filter_.update(ref.roll), roll_filter_.update(d.desired.roll - ref.roll));
+      pitch = sum(pitch_reference_filter_.update(ref.pitch), pitch_filter_.update(d.desired.pitch - ref.pitch));
+    } else {
+      roll = roll_filter_.update(d.desired.roll);
+      pitch = pitch_filter_.update(d.desired.pitch);
+    }
     const FilteredCommand<T> yaw = yaw_governor_.update(r.yaw, r.yaw_rate, r.yaw_acceleration, x[kPsi], x[kDPsi]);
     d.target = AttitudeTarget<T>{{config_.desired_angle_raw ? d.desired.roll : roll.value,
                                   config_.desired_angle_raw ? d.desired.pitch : pitch.value, yaw.value},
@@ -246,9 +267,15 @@ class Controller {
   const PositionBackstepping<T>& position_loop() const noexcept { return position_; }
 
  private:
+  static FilteredCommand<T> sum(const FilteredCommand<T>& a, const FilteredCommand<T>& b) noexcept {
+    return FilteredCommand<T>{a.value + b.value, a.rate + b.rate, a.acceleration + b.acceleration};
+  }
+
   void reset_filters() noexcept {
     roll_filter_.reset();
     pitch_filter_.reset();
+    roll_reference_filter_.reset();
+    pitch_reference_filter_.reset();
     control_filter_.reset();
     position_.reset();
     ramp_.reset();
@@ -309,6 +336,9 @@ class Controller {
   AttitudeBackstepping<T> backstepping_;
   CommandFilter<T> roll_filter_;
   CommandFilter<T> pitch_filter_;
+  CommandFilter<T> roll_reference_filter_;   // the feedforward split's fast filters (step 3)
+  CommandFilter<T> pitch_reference_filter_;
+  bool feedforward_ = false;
   ControlFilter<T, 3> control_filter_;
   T singular_limit_ = T(0);
   Command<T> safe_{};

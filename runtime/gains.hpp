@@ -9,6 +9,9 @@
 //   control_filter_bandwidth b [rad/s] of the optional b/(s+b) filter on U1..U3
 //   eta[i]    [1/s]      proportional reaching terms of the SMC, U_i += eta_i s_i (0: paper)
 //   integral[j] [1/s^2]  lambda of the position loop's integral action (0: paper)
+//   feedforward_frequency   wn [rad/s] of the filter on the reference's own desired angles
+//                           (0: none, the paper: one filter on the whole desired angle;
+//                           controller.hpp, step 3)
 #ifndef ROTORFORGE_RUNTIME_GAINS_HPP
 #define ROTORFORGE_RUNTIME_GAINS_HPP
 
@@ -26,6 +29,7 @@ struct ControllerGains {
   T control_filter_bandwidth;
   T eta[3];
   T integral[3];
+  T feedforward_frequency;
 };
 
 // The spec's default gains (the key table's defaults, the tuner's default start); how they
@@ -41,7 +45,8 @@ constexpr ControllerGains<T> default_gains() noexcept {
                             T(1),
                             T(8),
                             {T(0), T(0), T(0)},
-                            {T(0), T(0), T(0)}};
+                            {T(0), T(0), T(0)},
+                            T(0)};
 }
 
 }  // namespace rotorforge

@@ -86,6 +86,12 @@ class PositionBackstepping {
     return out;
   }
 
+  // v2, v4, v6 with every error zero: what the reference alone asks of (41), the
+  // acceleration, drag and gravity terms of (26), (33), (39) at the reference's velocity.
+  void feedforward(const Reference<T>& r, T (&v)[3]) const noexcept {
+    for (int j = 0; j < 3; ++j) v[j] = r.acceleration[j] + bias_[j] + drag_[j] * r.velocity[j];
+  }
+
   // zeta += z h after a sample whose command was delivered (anti-windup), then
   // |lambda zeta| <= integral_limit. Rectangle rule: the error is held over the sample as the
   // command is.

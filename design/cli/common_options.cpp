@@ -74,13 +74,14 @@ void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::st
       const std::string near = spec::suggest(key, known);
       if (!near.empty()) msg += "; did you mean `" + near + "`?";
       throw InputError(file, 0, "controller." + key, msg + " (known: c, k, rho, k_bs, eta, integral, boundary_layer, "
-                                                         "command_filter.frequency)");
+                                                         "command_filter.frequency, command_filter.feedforward_frequency)");
     }
     if (key == "command_filter") {
       if (!value.is_object()) throw InputError(file, 0, "controller.command_filter", "expected a block {\"frequency\": ...}");
       for (const auto& [sub, unused] : value.items())
-        if (sub != "frequency")
-          throw InputError(file, 0, "controller.command_filter." + sub, "unknown gain; expected `frequency`");
+        if (sub != "frequency" && sub != "feedforward_frequency")
+          throw InputError(file, 0, "controller.command_filter." + sub,
+                           "unknown gain; expected `frequency` or `feedforward_frequency`");
     }
   }
   ControllerGains<double>& g = s.controller.gains;
@@ -92,6 +93,7 @@ void apply_gains_json(spec::Spec& s, const std::string& json_text, const std::st
   read_gain(c, "integral", g.integral, 3, file);
   read_gain(c, "boundary_layer", &g.boundary_layer, 1, file);
   read_gain(c, "command_filter.frequency", &g.filter_frequency, 1, file);
+  read_gain(c, "command_filter.feedforward_frequency", &g.feedforward_frequency, 1, file);
 }
 
 spec::Spec load_spec_with_gains(const std::string& spec_file, const std::string& gains_file) {

@@ -158,7 +158,9 @@ void gains_section(std::ostringstream& o, const spec::Spec& s, const ControllerG
     << "| integral [1/s^2] | " << list(g0.integral, 3) << " | " << list(g.integral, 3) << " |\n"
     << "| k_bs [1/s] | " << list(g0.k_bs, 3) << " | " << list(g.k_bs, 3) << " |\n"
     << "| boundary layer [rad/s] | " << num(g0.boundary_layer) << " | " << num(g.boundary_layer) << " |\n"
-    << "| command filter [rad/s] | " << num(g0.filter_frequency) << " | " << num(g.filter_frequency) << " |\n\n";
+    << "| command filter [rad/s] | " << num(g0.filter_frequency) << " | " << num(g.filter_frequency) << " |\n"
+    << "| feedforward filter [rad/s] | " << num(g0.feedforward_frequency) << " | " << num(g.feedforward_frequency)
+    << " |\n\n";
 }
 
 }  // namespace

@@ -27,19 +27,22 @@ std::vector<Scenario> builtin_missions() {
                                {{0, {0, 0, 0}, 0}, {4, {0, 0, 2}, 0}, {12, {0, 0, 2}, 0}, {16, {0, 0, 0}, 0}}));
   // A 2 m square at 2 m altitude after the climb: a stop of 0.5 s at every corner (a
   // repeated waypoint), so each side is a rest-to-rest minimum-snap segment along a
-  // straight line, 3 s long.
+  // straight line, 4 s long. 4 s, not 3: a 2 m rest-to-rest leg asks for an angular
+  // acceleration of the tilt that falls with the fourth power of its time, and in 3 s it
+  // needs 2.03 rad/s^2, more than the 1.57 rad/s^2 of Table 1's vehicle at 1924 rad/s (the
+  // plausibility check refuses such a mission in a tuning set); in 4 s 0.64 rad/s^2.
   v.push_back(waypoint_mission("waypoint-square",
-                               "Climb to 2 m, then a 2 m square, 3 s per side with a 0.5 s stop at every corner", 22.0,
+                               "Climb to 2 m, then a 2 m square, 4 s per side with a 0.5 s stop at every corner", 24.0,
                                {{0, {0, 0, 0}, 0},
                                 {3, {0, 0, 2}, 0},
                                 {4, {0, 0, 2}, 0},
-                                {7, {2, 0, 2}, 0},
-                                {7.5, {2, 0, 2}, 0},
-                                {10.5, {2, 2, 2}, 0},
-                                {11, {2, 2, 2}, 0},
-                                {14, {0, 2, 2}, 0},
-                                {14.5, {0, 2, 2}, 0},
-                                {17.5, {0, 0, 2}, 0}}));
+                                {8, {2, 0, 2}, 0},
+                                {8.5, {2, 0, 2}, 0},
+                                {12.5, {2, 2, 2}, 0},
+                                {13, {2, 2, 2}, 0},
+                                {17, {0, 2, 2}, 0},
+                                {17.5, {0, 2, 2}, 0},
+                                {21.5, {0, 0, 2}, 0}}));
   {
     Scenario s;
     s.name = "figure8";

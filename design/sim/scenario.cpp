@@ -62,6 +62,13 @@ std::vector<Scenario> make_builtins() {
     v.push_back(s);
   }
   {
+    // Not the paper's: the position loop's integral action against a model error that (40)
+    // alone leaves as a steady error (issue "flyable by construction": <= 3 mm).
+    Scenario s = paper("paper-I-mass-10", "Scenario I with the plant's mass 10 % above the controller's model");
+    s.mass_scale = 1.1;
+    v.push_back(s);
+  }
+  {
     Scenario s = paper("paper-III",
                        "Scenario III: plant J_z 45 % above nominal, band-limited white noise "
                        "(power 0.005, 0.01 s, clipped to 0.3) on the six acceleration channels");

@@ -205,6 +205,11 @@ std::vector<KeyInfo> make_table() {
   t.push_back(gain(num("controller.boundary_layer", yaml_number(g0.boundary_layer), 0, 1e3, true, "rad/s", "Phi, boundary-layer width of sat and tanh"), 0.002, 2));
   t.push_back(block("controller.command_filter", "Second-order filter giving the desired angles' derivatives"));
   t.push_back(gain(num("controller.command_filter.frequency", yaml_number(g0.filter_frequency), 0, 1e5, true, "rad/s", "Natural frequency omega_n"), 5, 200));
+  t.push_back(gain(num("controller.command_filter.feedforward_frequency", yaml_number(g0.feedforward_frequency), 0, 1e5,
+                       false, "rad/s",
+                       "omega_n of a second filter on the desired angle the reference alone asks for; the first then "
+                       "filters only the rest (0: one filter, the paper; runtime/controller.hpp)"),
+                   10, 500));
   t.push_back(num("controller.command_filter.damping", yaml_number(g0.filter_damping), 0, 100, true, "", "Damping ratio zeta"));
   t.push_back(block("controller.control_filter", "First-order filter on U1..U3 (the paper's 8/(s+8), Fig. 5(b))"));
   t.push_back(boolean("controller.control_filter.enabled", "false", "Filter U1..U3 in every scenario (scenarios may also turn it on)"));
@@ -261,7 +266,7 @@ std::vector<KeyInfo> make_table() {
   t.push_back(integer("tuning.monte_carlo", "2", 0, 10000, "Seeded draws of plant perturbations added to the scenarios"));
   {
     KeyInfo k = base("tuning.parameters", T::kStringList, "[c, k, rho, boundary_layer]");
-    k.choices = "c|k|rho|k_bs|eta|integral|boundary_layer|command_filter.frequency";
+    k.choices = "c|k|rho|k_bs|eta|integral|boundary_layer|command_filter.frequency|command_filter.feedforward_frequency";
     k.meaning = "Gains searched";
     t.push_back(k);
   }

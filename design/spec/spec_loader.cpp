@@ -15,6 +15,7 @@
 #include "design/common/text_checks.hpp"
 #include "design/spec/key_table.hpp"
 #include "design/spec/reference_loader.hpp"
+#include "design/spec/single_document.hpp"
 #include "design/spec/spec.hpp"
 #include "design/spec/vehicle_plausibility.hpp"
 #include "design/spec/vehicle_presets.hpp"
@@ -416,28 +417,7 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
     throw InputError(file, 0, "SPEC", "the spec has " + std::to_string(text.size()) +
                                           " bytes, more than the limit kMaxSpecBytes = " +
                                           std::to_string(limits::kMaxSpecBytes >> 20) + " MiB");
-  YAML::Node root;
-  try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    // A spec is one document: a second one (after `---`) would be ignored.
-    if (docs.size() > 1) {
-      int line = line_of(docs[1]);
-      for (std::size_t at = 0, l = 1; at < text.size(); ++l) {
-        const std::size_t end = text.find('\n', at);
-        const std::string row = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
-        if (l > 1 && row.rfind("---", 0) == 0) {
-          line = static_cast<int>(l);
-          break;
-        }
-        if (end == std::string::npos) break;
-        at = end + 1;
-      }
-      throw InputError(file, line, "(syntax)", "a second YAML document; a spec is one document (remove the `---`)");
-    }
-    if (!docs.empty()) root = docs.front();
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, e.mark.line + 1, "(syntax)", "malformed YAML: " + e.msg);
-  }
+  YAML::Node root = load_single_document(text, file);
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   check_duplicate_keys(root, "", file);
   Loader L(root, file);
@@ -500,6 +480,7 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   L.numbers("controller.k_bs", c.gains.k_bs);
   c.gains.boundary_layer = L.number("controller.boundary_layer");
   c.gains.filter_frequency = L.number("controller.command_filter.frequency");
+  c.gains.feedforward_frequency = L.number("controller.command_filter.feedforward_frequency");
   c.gains.filter_damping = L.number("controller.command_filter.damping");
   c.gains.control_filter_bandwidth = L.number("controller.control_filter.bandwidth");
   // The key table has already checked the name against sign|saturation|tanh.

@@ -11,7 +11,9 @@ namespace rotorforge::tuning {
 int DecisionSpace::entries_of(const std::string& gain) noexcept {
   if (gain == "c" || gain == "k" || gain == "k_bs" || gain == "eta" || gain == "integral") return 3;
   if (gain == "rho") return 6;
-  if (gain == "boundary_layer" || gain == "command_filter.frequency") return 1;
+  if (gain == "boundary_layer" || gain == "command_filter.frequency" ||
+      gain == "command_filter.feedforward_frequency")
+    return 1;
   return 0;
 }
 
@@ -25,6 +27,7 @@ auto& entry_of(Gains& g, const std::string& gain, int index) {
   if (gain == "eta") return g.eta[index];
   if (gain == "integral") return g.integral[index];
   if (gain == "boundary_layer") return g.boundary_layer;
+  if (gain == "command_filter.feedforward_frequency") return g.feedforward_frequency;
   return g.filter_frequency;  // "command_filter.frequency", the only other tunable gain
 }
 }  // namespace

@@ -31,6 +31,14 @@ StartGains start_gains(const spec::Spec& spec) {
   for (double& r : s.gains.rho) r = rho;
   for (double& l : s.gains.integral) l = rho * rho / 4.0;
   s.gains.filter_frequency = 0.8 * w_roll;
+  // With the feedforward split (runtime/controller.hpp, step 3) the reference's part of the
+  // desired angle is smooth: its filter at 4x the attitude bandwidth lags it by a few
+  // milliseconds, while the rest, which carries the measured velocities and with them every
+  // disturbance, is filtered at a quarter of it.
+  if (spec.controller.gains.feedforward_frequency > 0) {
+    s.gains.feedforward_frequency = 4.0 * w_roll;
+    s.gains.filter_frequency = 0.25 * w_roll;
+  }
   s.gains.filter_damping = 1.0;
   const double A_yaw = std::isfinite(a.torque[2]) && a.torque[2] > 0 ? a.torque[2] : 0.0;
   s.yaw_governor_acceleration = A_yaw / 3.0;

@@ -14,7 +14,9 @@
 // Position loop: rho = omega_roll / 6 on every channel (the loop z'' + 2 rho z' + (1 + rho^2) z
 // = 0 of (40) six times slower than the attitude loop), integral lambda = rho^2 / 4 (a slow
 // third pole), command filter omega_n = 0.8 omega_roll with zeta = 1 (derivatives of the
-// desired angle up to the attitude bandwidth). Yaw governor: a third of the yaw authority
+// desired angle up to the attitude bandwidth); with the feedforward split (a spec's
+// command_filter.feedforward_frequency > 0) the reference's part at 4 omega_roll and the rest
+// at 0.25 omega_roll. Yaw governor: a third of the yaw authority
 // at omega_yaw / 5.
 #pragma once
 

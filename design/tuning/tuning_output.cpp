@@ -64,7 +64,7 @@ nlohmann::json gains_block(const ControllerGains<double>& g) {
           {"eta", {g.eta[0], g.eta[1], g.eta[2]}},
           {"integral", {g.integral[0], g.integral[1], g.integral[2]}},
           {"boundary_layer", g.boundary_layer},
-          {"command_filter", {{"frequency", g.filter_frequency}}}};
+          {"command_filter", {{"frequency", g.filter_frequency}, {"feedforward_frequency", g.feedforward_frequency}}}};
 }
 
 nlohmann::json gains_json(const TuningResult& r, const spec::Spec& spec) {

@@ -53,6 +53,7 @@ std::map<std::string, double> expected_config(const Design& d) {
   for (int i = 0; i < 6; ++i) e["gains.rho[" + std::to_string(i) + "]"] = d.gains.rho[i];
   e["gains.boundary_layer"] = d.gains.boundary_layer;
   e["gains.filter_frequency"] = d.gains.filter_frequency;
+  e["gains.feedforward_frequency"] = d.gains.feedforward_frequency;
   e["gains.filter_damping"] = d.gains.filter_damping;
   e["gains.control_filter_bandwidth"] = d.gains.control_filter_bandwidth;
   e["sample_period"] = d.sample_period;

@@ -51,6 +51,7 @@ ControllerConfig<T> cast_config(const ControllerConfig<double>& d) {
   }
   c.gains.boundary_layer = T(g.boundary_layer);
   c.gains.filter_frequency = T(g.filter_frequency);
+  c.gains.feedforward_frequency = T(g.feedforward_frequency);
   c.gains.filter_damping = T(g.filter_damping);
   c.gains.control_filter_bandwidth = T(g.control_filter_bandwidth);
   c.switching = d.switching;

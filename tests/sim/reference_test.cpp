@@ -68,12 +68,12 @@ TEST(Reference, BuiltInMissionsExistAndAreSmooth) {
   EXPECT_NEAR(evaluate(thl->reference, 8.0).position[2], 2.0, 1e-12);
   EXPECT_NEAR(evaluate(thl->reference, 19.0).position[2], 0.0, 1e-12);
   const Scenario* sq = find_scenario(builtin_scenarios(), "waypoint-square");
-  const Reference<double> corner = evaluate(sq->reference, 10.75);
+  const Reference<double> corner = evaluate(sq->reference, 12.75);
   EXPECT_NEAR(corner.position[0], 2.0, 1e-12);
   EXPECT_NEAR(corner.position[1], 2.0, 1e-12);
   EXPECT_NEAR(corner.velocity[0], 0.0, 1e-12);
   // Each side is straight: along the side from (2, 0) to (2, 2), x stays 2 and z 2.
-  for (double t = 7.5; t <= 10.5; t += 0.1) {
+  for (double t = 8.5; t <= 12.5; t += 0.1) {
     EXPECT_NEAR(evaluate(sq->reference, t).position[0], 2.0, 1e-9) << t;
     EXPECT_NEAR(evaluate(sq->reference, t).position[2], 2.0, 1e-9) << t;
   }
