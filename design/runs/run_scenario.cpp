@@ -37,7 +37,9 @@ sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptio
   if (spec.controller.max_rotor_speed > 0) o.max_rotor_speed = spec.controller.max_rotor_speed;
   o.min_rotor_speed = spec.controller.min_rotor_speed;
   o.transient = spec.simulation.transient;
-  o.motor_time_constant = spec.motor_lag ? spec.vehicle.motor_time_constant : 0.0;
+  o.motor_time_constant = opt.motor_time_constant ? *opt.motor_time_constant
+                          : spec.motor_lag          ? spec.vehicle.motor_time_constant
+                                                    : 0.0;
   if (opt.record_trace) o.trace_file = opt.trace_file;
   return o;
 }

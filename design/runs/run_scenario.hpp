@@ -2,6 +2,7 @@
 // the runtime controller (the one source of the control laws) and the simulator.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct RunOptions {
   const std::vector<sim::InputSample>* inputs = nullptr;  // for kOpenLoop
   // When set, the controller flies with this fault observer (scenarios with a fault).
   const TakeoffObserverGains* observer = nullptr;
+  // When set, the plant's rotors lag with this time constant [s] (0: none) instead of the
+  // spec's (plant.motor_lag, vehicle.motor_time_constant): a campaign draw's. The controller
+  // is the spec's either way.
+  std::optional<double> motor_time_constant;
 };
 
 sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptions& opt);

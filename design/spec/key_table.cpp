@@ -158,7 +158,8 @@ std::vector<KeyInfo> make_table() {
 
   t.push_back(str("plant.motor_lag", "auto", "auto|on|off",
                   "Fly the rotors' first-order lag (vehicle.motor_time_constant) in design, tuning and verification: "
-                  "auto is on when the vehicle has a time constant and the actuators are clipped"));
+                  "auto is on when the vehicle has a time constant and the actuators are clipped; a campaign's "
+                  "verification.parameters.motor_time_constant replaces it in each draw"));
 
   t.push_back(block("simulation", "Integration and metric settings"));
   t.push_back(num("simulation.duration", "20.0", 0, 1e5, true, "s", "Length of a run when the scenario does not set one"));

@@ -622,7 +622,13 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   s.codegen.header = L.text("codegen.header");
   if (s.codegen.header.empty()) s.codegen.header = s.codegen.name_space + ".hpp";
 
-  s.verification = load_verification(root, file, s.scenarios);
+  {
+    VerificationPlant vp;
+    vp.ideal_actuators = s.ideal_actuators;
+    vp.motor_lag_off = L.text("plant.motor_lag") == "off";
+    vp.motor_time_constant = s.motor_lag ? v.motor_time_constant : 0.0;
+    s.verification = load_verification(root, file, s.scenarios, vp);
+  }
 
   if (const YAML::Node o = root["observer"]) {
     s.observer = o;

@@ -41,7 +41,9 @@ std::string shown(const Distribution& d) {
 const std::array<VerificationParameterInfo, static_cast<std::size_t>(VerificationParameter::kCount)>&
 verification_parameters() {
   // The defaults are the campaign of the built-in design: mass +-10 %, inertia -25..+45 %
-  // (Section V's scenarios II and III as the extremes), drag +-50 %.
+  // (Section V's scenarios II and III as the extremes), drag +-50 %, motor lag up to 20 ms
+  // (small vehicles' ESC and motor; the paper models none), which a plant that flies a lag of
+  // its own replaces (verification_loader.cpp).
   static const std::array<VerificationParameterInfo, static_cast<std::size_t>(VerificationParameter::kCount)> t = {{
       {"mass", "", "Plant mass over the nominal", true, uniform(0.9, 1.1)},
       {"inertia_x", "", "Plant J_x over the nominal", true, uniform(0.75, 1.45)},
@@ -50,7 +52,11 @@ verification_parameters() {
       {"drag", "", "Plant rotational and translational drag over the nominal", true, uniform(0.5, 1.5)},
       {"rotor_effectiveness", "", "Each plant rotor's thrust and drag-torque coefficients over the nominal, drawn per rotor",
        true, fixed(1.0)},
-      {"motor_time_constant", "s", "First-order lag of the rotors (needs a plant with motor lag)", false, fixed(0.0)},
+      {"motor_time_constant", "s",
+       "First-order lag of every rotor of the draw's plant, flown instead of the plant's own (0: none; needs "
+       "plant.actuators: clipped; left out: fixed at vehicle.motor_time_constant when the plant flies it, at 0 with "
+       "ideal actuators or plant.motor_lag: off, else the default)",
+       false, uniform(0.0, 0.02)},
       {"wind_speed", "m/s", "Mean horizontal wind speed, blowing from a direction drawn uniformly", false, fixed(0.0)},
       {"gust_intensity", "m/s", "Standard deviation of the gusts on each axis (Gauss-Markov, verification.gust_time_constant)",
        false, fixed(0.0)},

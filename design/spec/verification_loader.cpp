@@ -82,6 +82,43 @@ Distribution load_distribution(const YAML::Node& n, const std::string& file, con
   return d;
 }
 
+// The drawn motor time constant replaces the plant's own lag in each draw (0: none), so it
+// must be a time constant (never negative) and the rotors must have speeds to lag. Left out,
+// the campaign keeps the plant's own lag: none with ideal actuators or plant.motor_lag: off,
+// vehicle.motor_time_constant when the plant flies one, and the table's default (up to
+// 20 ms) for clipped rotors whose lag nobody identified.
+void load_motor_lag(const YAML::Node& params, const YAML::Node& block, const std::string& file,
+                    const VerificationPlant& plant, VerificationSettings& v) {
+  const std::string path = "verification.parameters.motor_time_constant";
+  Distribution& d = v.parameters[static_cast<std::size_t>(VerificationParameter::kMotorTimeConstant)];
+  const YAML::Node n = params && params.IsMap() ? params["motor_time_constant"] : YAML::Node();
+  if (!(n && n.IsMap())) {
+    Distribution own;
+    own.kind = Distribution::Kind::kFixed;
+    own.value = own.min = own.max = own.mean = 0.0;
+    if (plant.ideal_actuators || plant.motor_lag_off) d = own;
+    else if (plant.motor_time_constant > 0) {
+      own.value = own.min = own.max = own.mean = plant.motor_time_constant;
+      d = own;
+    }
+    return;
+  }
+  auto fail = [&](const YAML::Node& at, const std::string& field, const std::string& what) {
+    throw InputError(file, verification_line(at ? at : (n ? n : block)), path + field, what);
+  };
+  if (d.kind == Distribution::Kind::kNormal)
+    fail(n["distribution"], ".distribution",
+         "a normal can draw a negative time constant; use truncated_normal with min >= 0, uniform or fixed");
+  if (d.kind == Distribution::Kind::kFixed && !(d.value >= 0))
+    fail(n["value"], ".value", "a time constant is at least 0 s (0: no lag)");
+  if (d.kind != Distribution::Kind::kFixed && !(d.min >= 0))
+    fail(n["min"], ".min", "a time constant is at least 0 s (0: no lag)");
+  const bool lags = !(d.kind == Distribution::Kind::kFixed && d.value == 0.0);
+  if (lags && plant.ideal_actuators)
+    fail(n, "", "a drawn motor lag needs plant.actuators: clipped (ideal actuators have no rotor speeds to lag); "
+                "set plant.actuators: clipped, or leave motor_time_constant out or fix it at 0");
+}
+
 }  // namespace
 
 double normal_mass(double mean, double stddev, double min, double max) noexcept {
@@ -90,7 +127,7 @@ double normal_mass(double mean, double stddev, double min, double max) noexcept 
 }
 
 VerificationSettings load_verification(const YAML::Node& root, const std::string& file,
-                                       const std::vector<sim::Scenario>& scenarios) {
+                                       const std::vector<sim::Scenario>& scenarios, const VerificationPlant& plant) {
   VerificationSettings v;
   const YAML::Node block = root["verification"];
   v.line = verification_line(block);
@@ -121,13 +158,7 @@ VerificationSettings load_verification(const YAML::Node& root, const std::string
       d.min = d.max = d.mean = d.value;
     }
   }
-  // The plant has no motor lag model yet: a lag the campaign cannot fly is refused.
-  const Distribution& lag = v.parameter(VerificationParameter::kMotorTimeConstant);
-  if (!(lag.kind == Distribution::Kind::kFixed && lag.value == 0.0))
-    throw InputError(file, verification_line(params ? params["motor_time_constant"] : block),
-                     "verification.parameters.motor_time_constant",
-                     "this plant has no motor lag model (vehicle.motor_time_constant), so a drawn motor time constant "
-                     "cannot be flown; leave it out or fix it at 0");
+  load_motor_lag(params, block, file, plant, v);
   v.gust_time_constant = verification_value(block, "gust_time_constant").as<double>();
   v.sensor_angle = verification_value(block, "sensor_noise.angle").as<double>();
   v.sensor_rate = verification_value(block, "sensor_noise.rate").as<double>();

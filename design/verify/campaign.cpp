@@ -124,6 +124,9 @@ DrawResult run_draw(const CampaignSetup& setup, long index, std::vector<sim::Sim
     ro.plant = setup.plant;
     ro.record_trace = traces != nullptr;
     ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? setup.observer : nullptr;
+    // The draw's lag replaces the plant's own; the loader made it the plant's own when the
+    // campaign draws none, so a value of 0 here means rotors without lag.
+    ro.motor_time_constant = r.parameters.motor_time_constant;
     sim::SimulationResult res = runs::run_scenario(s, sc, ro);
     const ScenarioOutcome o = outcome_of(res.metrics);
     r.failures |= judge(o, v);

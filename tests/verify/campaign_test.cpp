@@ -29,6 +29,10 @@ TEST(VerificationBlock, DefaultsAreTheBuiltInDesignsCampaign) {
   const spec::Distribution& jz = v.parameter(spec::VerificationParameter::kInertiaZ);
   EXPECT_DOUBLE_EQ(jz.min, 0.75);
   EXPECT_DOUBLE_EQ(jz.max, 1.45);
+  // Motor lag up to 20 ms (the plant flies it: campaign_motor_lag_test.cpp).
+  const spec::Distribution& lag = v.parameter(spec::VerificationParameter::kMotorTimeConstant);
+  EXPECT_EQ(lag.kind, spec::Distribution::Kind::kUniform);
+  EXPECT_DOUBLE_EQ(lag.max, 0.02);
   EXPECT_GT(v.sensor_angle, 0.0);
 }
 
@@ -110,9 +114,6 @@ INSTANTIATE_TEST_SUITE_P(
                  "  parameters:\n    inertia_x: {distribution: truncated_normal, mean: 1, stddev: 0.01, min: 1.5, max: 1.6}\n",
                  "verification.parameters.inertia_x", "less than 0.1 %"},
         BadBlock{"UnknownScenario", "  scenarios: [paper-1]\n", "verification.scenarios", "did you mean `paper-I`"},
-        BadBlock{"MotorLagWithoutAPlantModel",
-                 "  parameters:\n    motor_time_constant: {distribution: uniform, min: 0, max: 0.02}\n",
-                 "verification.parameters.motor_time_constant", "no motor lag model"},
         BadBlock{"ZeroDraws", "  draws: 0\n", "verification.draws", "outside"}));
 
 TEST(Campaign, ResultsDoNotDependOnThreadsOrBlocks) {
