@@ -1,5 +1,6 @@
 // A Monte Carlo campaign: every draw flies every scenario of verification.scenarios with the
-// spec's controller (its gains; the fault observer when a scenario has a fault) and is judged
+// spec's controller (its gains; the fault observer when a scenario has a fault) on the draw's
+// plant (its mass, inertia, drag, rotors and their lag, wind, noise, start) and is judged
 // by the pass criteria. A draw's outcome is a function of (spec, seed, draw index) alone, and
 // results are stored by index, so the answer does not depend on threads, ranks or order.
 #pragma once
