@@ -18,29 +18,10 @@
 namespace rotorforge::verify {
 namespace {
 
+using testing::nominal_campaign;
 using testing::replace_once;
 using testing::short_campaign_spec;
-
-// Every drawn parameter at its nominal value and no sensor noise, so that a draw's plant
-// differs from the spec's only by the lag given here.
-std::string nominal_campaign(const std::string& lag) {
-  return "  draws: 2\n"
-         "  seed: 5\n"
-         "  scenarios: [paper-I, paper-II]\n"
-         "  parameters:\n"
-         "    mass: {distribution: fixed, value: 1}\n"
-         "    inertia_x: {distribution: fixed, value: 1}\n"
-         "    inertia_y: {distribution: fixed, value: 1}\n"
-         "    inertia_z: {distribution: fixed, value: 1}\n"
-         "    drag: {distribution: fixed, value: 1}\n" +
-         (lag.empty() ? std::string() : "    motor_time_constant: " + lag + "\n") +
-         "  sensor_noise: {angle: 0, rate: 0, position: 0, velocity: 0}\n";
-}
-
-// The short paper spec whose vehicle has its own lag T_m (plant.motor_lag: auto flies it).
-std::string with_vehicle_lag(std::string spec, const std::string& seconds) {
-  return replace_once(spec, "  min_rotor_speed: 0\n", "  min_rotor_speed: 0\n  motor_time_constant: " + seconds + "\n");
-}
+using testing::with_vehicle_lag;
 
 const spec::Distribution& lag_of(const spec::Spec& s) {
   return s.verification.parameter(spec::VerificationParameter::kMotorTimeConstant);

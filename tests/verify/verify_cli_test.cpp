@@ -101,6 +101,46 @@ TEST(VerifyCommand, ADesignJsonFliesAsTheSpecItCameFrom) {
   EXPECT_EQ(read_file(d.path() / "from_design/draws.csv"), read_file(d.path() / "from_spec/draws.csv"));
 }
 
+TEST(VerifyCommand, AFixedMotorLagFliesAsSimulateFliesAVehicleWithThatLag) {
+  // GIVEN a campaign fixing the rotors' lag at 30 ms, every other parameter nominal, and the
+  // same vehicle with motor_time_constant: 0.03 in its spec
+  TempDir d;
+  const fs::path campaign = d.write(
+      "c.yaml", short_campaign_spec(nominal_campaign("{distribution: fixed, value: 0.03}", "[paper-I]")));
+  const fs::path vehicle = d.write("v.yaml", with_vehicle_lag(short_campaign_spec(nominal_campaign("")), "0.03"));
+  const fs::path plain = d.write("p.yaml", short_campaign_spec(nominal_campaign("")));
+  ASSERT_EQ(run_cli("verify -q " + campaign.string() + " -o " + d.str() + "/verify").code, 0);
+  for (const char* s : {"v", "p"}) {
+    const CliResult r = run_cli("-q simulate " + d.str() + "/" + s + ".yaml --scenario paper-I --controller bsmc -o " +
+                                d.str() + "/sim_" + s);
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  // WHEN draws.csv and simulate's metrics.json are read back (both print round-trip digits)
+  const std::vector<std::string> rows = lines(read_file(d.path() / "verify/draws.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  const std::vector<std::string> header = cells(rows[0]);
+  const auto lagged = nlohmann::json::parse(read_file(d.path() / "sim_v/metrics.json"));
+  const auto unlagged = nlohmann::json::parse(read_file(d.path() / "sim_p/metrics.json"));
+  // THEN every draw has simulate's errors to the last bit, which the same vehicle without lag
+  // does not have
+  int compared = 0;
+  for (std::size_t row = 1; row < rows.size(); ++row) {
+    const std::vector<std::string> c = cells(rows[row]);
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      if (header[k] == "motor_time_constant") {
+        EXPECT_EQ(std::stod(c[k]), 0.03);
+      }
+      for (const char* m : {"rms_position_error", "max_position_error", "final_position_error"}) {
+        if (header[k] != std::string("paper-I:") + m) continue;
+        EXPECT_EQ(std::stod(c[k]), lagged[m].get<double>()) << m;
+        EXPECT_NE(std::stod(c[k]), unlagged[m].get<double>()) << m;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 6);
+}
+
 TEST(VerifyCommand, BadInputExitsTwoAndWritesNothing) {
   TempDir d;
   const fs::path spec = d.write("bad.yaml", short_campaign_spec("  parameters:\n    mass: {distribution: uniform, min: 1.2, max: 1.1}\n"));

@@ -41,4 +41,26 @@ inline const char* kMixedCampaign =
     "    initial_position: {distribution: normal, mean: 0.0, stddev: 0.05}\n"
     "    initial_attitude: {distribution: uniform, min: -0.02, max: 0.02}\n";
 
+// Every drawn parameter at its nominal value, no sensor noise, and the motor lag `lag` (a
+// distribution's YAML; empty: left out), so that a draw's plant differs from the spec's only by
+// the lag.
+inline std::string nominal_campaign(const std::string& lag, const std::string& scenarios = "[paper-I, paper-II]") {
+  return "  draws: 2\n"
+         "  seed: 5\n"
+         "  scenarios: " + scenarios + "\n"
+         "  parameters:\n"
+         "    mass: {distribution: fixed, value: 1}\n"
+         "    inertia_x: {distribution: fixed, value: 1}\n"
+         "    inertia_y: {distribution: fixed, value: 1}\n"
+         "    inertia_z: {distribution: fixed, value: 1}\n"
+         "    drag: {distribution: fixed, value: 1}\n" +
+         (lag.empty() ? std::string() : "    motor_time_constant: " + lag + "\n") +
+         "  sensor_noise: {angle: 0, rate: 0, position: 0, velocity: 0}\n";
+}
+
+// The spec with its vehicle given its own rotor lag [s] (plant.motor_lag: auto then flies it).
+inline std::string with_vehicle_lag(const std::string& spec, const std::string& seconds) {
+  return replace_once(spec, "  min_rotor_speed: 0\n", "  min_rotor_speed: 0\n  motor_time_constant: " + seconds + "\n");
+}
+
 }  // namespace rotorforge::testing
