@@ -43,13 +43,12 @@ std::string campaign_report_markdown(const CampaignRun& run, const spec::Verific
   o << f["diverged"].get<long>() << " diverged, " << f["rms"].get<long>() << " RMS, " << f["max"].get<long>()
     << " largest error, " << f["saturation"].get<long>() << " rotor limits.\n\n";
   o << "| parameter | distribution |\n| --- | --- |\n";
-  // The parameters the campaign varies, and any fixed away from its nominal value.
+  // The parameters the campaign varies, and any fixed away from its nominal value (a ratio's
+  // is 1, an offset's, a wind's or a motor lag's 0: a vehicle's own lag is listed).
   const auto& table = spec::verification_parameters();
   for (std::size_t i = 0; i < table.size(); ++i) {
     const spec::Distribution& d = v.parameters[i];
-    const spec::Distribution& nominal = table[i].default_distribution;
-    const bool at_nominal = d.kind == spec::Distribution::Kind::kFixed &&
-                            d.value == (nominal.kind == spec::Distribution::Kind::kFixed ? nominal.value : 1.0);
+    const bool at_nominal = d.kind == spec::Distribution::Kind::kFixed && d.value == (table[i].scale ? 1.0 : 0.0);
     if (!at_nominal) o << "| " << table[i].key << " | " << distribution_text(s["parameters"][table[i].key]) << " |\n";
   }
   const auto& n = s["sensor_noise"];

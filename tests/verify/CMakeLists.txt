@@ -2,7 +2,7 @@
 # `rotorforge verify` command (also under mpirun when MPI is built in).
 add_executable(verify_tests counter_rng_test.cpp statistics_test.cpp campaign_test.cpp campaign_motor_lag_test.cpp
                             verify_cli_test.cpp)
-target_link_libraries(verify_tests PRIVATE rotorforge_verify nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(verify_tests PRIVATE rotorforge_verify rotorforge_cli nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(verify_tests PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/cli)
 target_compile_options(verify_tests PRIVATE ${ROTORFORGE_WARNINGS})
 target_compile_definitions(verify_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>"

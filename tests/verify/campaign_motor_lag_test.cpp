@@ -1,13 +1,15 @@
 // A campaign's drawn motor time constant (verification.parameters.motor_time_constant) reaches
 // each draw's plant and only the plant: a large lag degrades a fast design, a fixed lag flies
 // exactly as a spec whose vehicle has that lag, 0 means rotors without lag, the campaign keeps
-// the plant's own lag when it draws none, and a lag without rotor speeds to act on is refused.
+// the plant's own lag when it draws none, report.md lists the lag flown, and a lag without
+// rotor speeds to act on is refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <string>
 
+#include "design/cli/campaign_report.hpp"
 #include "design/common/errors.hpp"
 #include "design/runs/run_scenario.hpp"
 #include "design/spec/spec.hpp"
@@ -171,6 +173,24 @@ TEST(CampaignMotorLag, ALagOfZeroMeansRotorsWithoutLag) {
   const std::vector<DrawResult> draws = fly(campaign, 1);
   expect_same_outcome(draws[0].scenarios[0], simulated(off, "paper-I"), "paper-I");
   expect_same_outcome(draws[0].scenarios[1], simulated(off, "paper-II"), "paper-II");
+}
+
+TEST(CampaignMotorLag, TheReportListsALagTheCampaignFliesAndNoneWhenItFliesNone) {
+  // The report.md section of `design --verify-draws`: its table lists what a campaign varies
+  // and what it fixes away from the nominal, and a lag of 0 is the nominal.
+  auto section = [](const std::string& text) {
+    const spec::Spec s = spec::load_spec_text(text, "r.yaml");
+    cli::CampaignRun run;
+    run.results = fly(s, 2);
+    run.summary = summary_json(run.results, s.verification, s.verification.seed, s.file);
+    return cli::campaign_report_markdown(run, s.verification, {}, "campaign_");
+  };
+  const std::string base = short_campaign_spec("  draws: 2\n");
+  EXPECT_NE(section(base).find("| motor_time_constant | uniform [0, 0.02] |"), std::string::npos) << section(base);
+  EXPECT_NE(section(with_vehicle_lag(base, "0.03")).find("| motor_time_constant | fixed 0.03 |"), std::string::npos);
+  const std::string ideal = section(replace_once(base, "  actuators: clipped", "  actuators: ideal"));
+  EXPECT_EQ(ideal.find("motor_time_constant"), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("| mass | uniform [0.9, 1.1] |"), std::string::npos) << ideal;
 }
 
 // The 1-based line of the first `needle` in `text`.
