@@ -112,6 +112,7 @@ tuning:
 std::vector<BadInputCase> make_cases() {
   const std::string sim = "simulate {dir}/bad.yaml -o {out}";
   const std::string tune = "-q tune {dir}/bad.yaml -o {out}";
+  const std::string verify = "-q verify {dir}/bad.yaml -o {out}";
   const std::string openloop = "simulate --controller openloop --inputs {dir}/U.csv -o {out}";
   // Every spec names its vehicle (docs/vehicles.md): a case about something else gets the
   // paper's vehicle after its own lines (with_paper_vehicle), so that their numbers stay.
@@ -160,6 +161,10 @@ std::vector<BadInputCase> make_cases() {
        {"bad.yaml:3: vehicle.arm_length", "in mm"}},
       {"MotorLagWithoutTimeConstant", sim, spec("vehicle: {preset: paper}\nplant: {motor_lag: on}\n"), 2,
        {"bad.yaml:2: plant.motor_lag", "vehicle.motor_time_constant"}},
+      {"CampaignMotorLagWithIdealActuators", verify,
+       spec("plant: {actuators: ideal}\nverification:\n  parameters:\n"
+            "    motor_time_constant: {distribution: uniform, min: 0, max: 0.02}\n"),
+       2, {"bad.yaml:4: verification.parameters.motor_time_constant", "needs plant.actuators: clipped"}},
       {"ZeroInertia", sim, spec("vehicle:\n  inertia: [1.25, 0, 2.5]\n"), 2,
        {"bad.yaml:2: vehicle.inertia", "must be positive"}},
       {"NegativeInertia", sim, spec("vehicle:\n  inertia: [1.25, 1.25, -2.5]\n"), 2,
