@@ -32,7 +32,7 @@ std::vector<PointResult> Evaluator::evaluate_batch(const std::vector<std::vector
     const bool faulty = sc.fault.kind != sim::FaultSpec::Kind::kNone;
     const sim::SimulationResult r =
         runs::run_scenario(spec_, gains[p], sc, faulty ? observed_options_ : run_options_);
-    runs[job] = scenario_cost(r.metrics, sc.duration, cost_);
+    runs[job] = scenario_cost(r.metrics, sc.duration, cost_, sc.noise.enabled);
     runs[job].scenario = sc.name;
   });
   simulations_ += static_cast<long>(runs.size());

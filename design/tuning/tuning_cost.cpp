@@ -41,7 +41,7 @@ const char* to_string(Aggregate a) noexcept {
 
 const char* to_string(TrackingTerm t) noexcept { return t == TrackingTerm::kIse ? "ise" : "itae"; }
 
-ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s) {
+ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s, bool disturbed) {
   ScenarioCost c;
   c.scenario = m.scenario;
   // A run whose state stopped being finite has no measured peak tilt (NaN): it reached at
@@ -60,7 +60,12 @@ ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSet
   const double steps = m.window_steps > 0 ? static_cast<double>(m.window_steps) : 1.0;
   for (int i = 0; i < 3; ++i) tv += m.total_variation[i] / (steps * s.authority[i]);
   c.chattering = s.chattering_weight * tv;
-  c.saturation = s.saturation_weight * m.saturation_fraction_after_transient;
+  // Under scenario III's noise (0.3 rad/s^2 on yaw against the 0.21 rad/s^2 the rotors give
+  // its 45 % heavier J_z) some requests leave the limits whatever the gains; the allocation
+  // gives up yaw there, and what counts is tracking and not diverging. The rotor-limit term
+  // is the flyability criterion of the noise-free runs (as design's own check is), so a noisy
+  // run does not trade its tracking for it.
+  c.saturation = disturbed ? 0.0 : s.saturation_weight * m.saturation_fraction_after_transient;
   if (m.max_tilt > s.tilt_limit) {
     const double excess = (m.max_tilt - s.tilt_limit) / (M_PI / 2 - s.tilt_limit);
     c.tilt = s.divergence_penalty * excess * excess;

@@ -64,8 +64,10 @@ struct ScenarioCost {
   double max_rotor_speed = 0;  // [rad/s]
 };
 
-// The cost of one run of `duration` seconds.
-ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s);
+// The cost of one run of `duration` seconds. `disturbed`: the scenario flies process noise
+// (scenario III and the Monte Carlo draws based on it); its rotor requests beyond the limits
+// do not count (see tuning_cost.cpp).
+ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s, bool disturbed = false);
 
 // The aggregate of the runs' costs (in their order; the sum is taken in that order so the
 // value does not depend on which thread finished first).
