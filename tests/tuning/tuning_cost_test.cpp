@@ -55,6 +55,24 @@ TEST(TuningCost, TermsOfAStableRunAddUp) {
   EXPECT_DOUBLE_EQ(scenario_cost(flown(0.5, 7.0), 20.0, s).tracking, 7.0);
 }
 
+TEST(TuningCost, ARunWithProcessNoisePaysNothingForRotorRequestsBeyondTheLimits) {
+  // GIVEN the same metrics, once from a noise-free run and once from a run with scenario
+  // III's process noise
+  CostSettings s;
+  s.chattering_weight = 1e-3;
+  s.saturation_weight = 2.0;
+  const ScenarioCost quiet = scenario_cost(flown(0.5), 20.0, s, false);
+  const ScenarioCost noisy = scenario_cost(flown(0.5), 20.0, s, true);
+  // THEN the noisy run's cost has no saturation term and every other term unchanged
+  EXPECT_DOUBLE_EQ(quiet.saturation, 0.25);
+  EXPECT_EQ(noisy.saturation, 0.0);
+  EXPECT_EQ(noisy.tracking, quiet.tracking);
+  EXPECT_EQ(noisy.chattering, quiet.chattering);
+  EXPECT_DOUBLE_EQ(noisy.cost, quiet.cost - 0.25);
+  // AND a diverged noisy run still pays the full divergence penalty
+  EXPECT_EQ(scenario_cost(diverged_at(4.0), 20.0, s, true).cost, scenario_cost(diverged_at(4.0), 20.0, s, false).cost);
+}
+
 TEST(TuningCost, YawCountsAgainstTheTargetTheLawTracksInMetresOfArc) {
   CostSettings s;
   s.chattering_weight = 0;
