@@ -24,7 +24,7 @@ using testing::TrackingResult;
 using testing::fly_paper_reference;
 using testing::paper_config;
 
-double lag_error_estimate(const ControllerGains<double>& g, double wn) {
+double split_lag_error_estimate(const ControllerGains<double>& g, double wn) {
   const std::complex<double> s(0.0, 1.0);
   const double gain = 1.0 / std::abs(s * s + (g.rho[0] + g.rho[1]) * s + 1.0 + g.rho[0] * g.rho[1]);
   return 2.0 * g.filter_damping / wn * std::sqrt(9.0 / 8.0) * gain;
@@ -60,7 +60,7 @@ TEST(FeedforwardSplit, TracksWithinTheFastFiltersLagWhereOneSlowFilterCannot) {
   config.gains.filter_frequency = 3.0;
   config.gains.feedforward_frequency = 50.0;
   const TrackingResult split = fly_paper_reference(config, Actuation::kInputs);
-  const double bound = 1.5 * lag_error_estimate(config.gains, 50.0);
+  const double bound = 1.5 * split_lag_error_estimate(config.gains, 50.0);
   std::cout << "[ measured ] rms position error: one 3 rad/s filter " << slow.rms_position_error
             << " m, one 10 rad/s filter " << ten.rms_position_error << " m, split 3 + 50 rad/s "
             << split.rms_position_error << " m (bound " << bound << " m)\n";
