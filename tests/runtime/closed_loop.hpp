@@ -4,6 +4,7 @@
 #define ROTORFORGE_TESTS_RUNTIME_CLOSED_LOOP_HPP
 
 #include <cmath>
+#include <complex>
 #include <limits>
 
 #include "runtime/controller.hpp"
@@ -26,6 +27,17 @@ ControllerConfig<T> paper_config(T sample_period = T(0.001)) {
   c.max_tilt = T(1.2);
   c.min_vertical_acceleration = T(0.1) * c.vehicle.gravity;
   return c;
+}
+
+// The RMS tracking error a command filter of natural frequency wn leaves on the paper's helix
+// (derived in controller_tracking_test.cpp): its lag 2 zeta / wn on the 1 m/s^2 centripetal
+// acceleration seen from the yawing frame (RMS sqrt(9/8)), through the position-error dynamics
+// z'' + (rho1 + rho2) z' + (1 + rho1 rho2) z = delta at 1 rad/s.
+inline double lag_error_estimate(const ControllerGains<double>& g, double wn) {
+  const double rho1 = g.rho[0], rho2 = g.rho[1];
+  const std::complex<double> s(0.0, 1.0);
+  const double gain = 1.0 / std::abs(s * s + (rho1 + rho2) * s + 1.0 + rho1 * rho2);
+  return 2.0 * g.filter_damping / wn * std::sqrt(9.0 / 8.0) * gain;
 }
 
 struct TrackingResult {

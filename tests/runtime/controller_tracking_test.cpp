@@ -16,7 +16,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <iostream>
 
 #include "tests/runtime/closed_loop.hpp"
@@ -30,10 +29,7 @@ using testing::fly_paper_reference;
 using testing::paper_config;
 
 double lag_error_estimate(const ControllerGains<double>& g) {
-  const double rho1 = g.rho[0], rho2 = g.rho[1];
-  const std::complex<double> s(0.0, 1.0);
-  const double gain = 1.0 / std::abs(s * s + (rho1 + rho2) * s + 1.0 + rho1 * rho2);
-  return 2.0 * g.filter_damping / g.filter_frequency * std::sqrt(9.0 / 8.0) * gain;
+  return testing::lag_error_estimate(g, g.filter_frequency);
 }
 
 void report(const char* what, const TrackingResult& r, double bound) {

@@ -2,8 +2,7 @@
 // gains.feedforward_frequency > 0): the angle the reference alone asks for gets its own fast
 // filter, the rest keeps the slow one.
 //
-// The bound. The lag estimate of controller_tracking_test.cpp, (2 zeta / wn) sqrt(9/8)
-// |G(i)|, comes from the filter lagging the reference's own tilt (the circle's centripetal
+// The bound. The lag estimate of closed_loop.hpp, (2 zeta / wn) sqrt(9/8) |G(i)|, comes from the filter lagging the reference's own tilt (the circle's centripetal
 // acceleration seen from the yawing frame). With the split that part goes through the fast
 // filter, so wn is the feedforward frequency; the slow filter sees only the feedback
 // correction, which is small once the vehicle tracks. The test allows 1.5 times the estimate,
@@ -11,7 +10,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <iostream>
 
 #include "tests/runtime/closed_loop.hpp"
@@ -22,13 +20,8 @@ namespace {
 using testing::Actuation;
 using testing::TrackingResult;
 using testing::fly_paper_reference;
+using testing::lag_error_estimate;
 using testing::paper_config;
-
-double split_lag_error_estimate(const ControllerGains<double>& g, double wn) {
-  const std::complex<double> s(0.0, 1.0);
-  const double gain = 1.0 / std::abs(s * s + (g.rho[0] + g.rho[1]) * s + 1.0 + g.rho[0] * g.rho[1]);
-  return 2.0 * g.filter_damping / wn * std::sqrt(9.0 / 8.0) * gain;
-}
 
 // The setting the split is made for (the built-in spec's start gains, docs/tuning.md): the
 // attitude error on the raw desired angle, the tilt from the measured yaw, the pole-placement
@@ -60,7 +53,7 @@ TEST(FeedforwardSplit, TracksWithinTheFastFiltersLagWhereOneSlowFilterCannot) {
   config.gains.filter_frequency = 3.0;
   config.gains.feedforward_frequency = 50.0;
   const TrackingResult split = fly_paper_reference(config, Actuation::kInputs);
-  const double bound = 1.5 * split_lag_error_estimate(config.gains, 50.0);
+  const double bound = 1.5 * lag_error_estimate(config.gains, 50.0);
   std::cout << "[ measured ] rms position error: one 3 rad/s filter " << slow.rms_position_error
             << " m, one 10 rad/s filter " << ten.rms_position_error << " m, split 3 + 50 rad/s "
             << split.rms_position_error << " m (bound " << bound << " m)\n";
