@@ -30,7 +30,7 @@ ControllerConfig<T> cast_config(const ControllerConfig<double>& d) {
                                {T(v.inertia[0]), T(v.inertia[1]), T(v.inertia[2])}, T(v.rotor_inertia),
                                {T(v.rotational_drag[0]), T(v.rotational_drag[1]), T(v.rotational_drag[2])},
                                {T(v.translational_drag[0]), T(v.translational_drag[1]), T(v.translational_drag[2])},
-                               T(v.gravity), {}, {}, {}, {}};
+                               T(v.gravity), {}, {}, {}, {}, T(v.motor_time_constant), T(v.thrust_curve)};
   for (int i = 0; i < 4; ++i) {
     c.vehicle.rotor_position[i][0] = T(v.rotor_position[i][0]);
     c.vehicle.rotor_position[i][1] = T(v.rotor_position[i][1]);
