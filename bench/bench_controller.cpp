@@ -13,6 +13,7 @@
 #include "bench/allocation_counter.hpp"
 #include "bench/paper_setup.hpp"
 #include "bench/recorded_flight.hpp"
+#include "design/common/config_cast.hpp"
 #include "runtime/controller.hpp"
 #include "runtime/euler_kinematics.hpp"
 
@@ -83,7 +84,7 @@ void replay(benchmark::State& state, Ctrl& ctrl) {
 
 template <class T>
 void BM_ControllerUpdate(benchmark::State& state) {
-  Controller<T> ctrl(cast_config<T>(paper_controller_config()));
+  Controller<T> ctrl(config_cast<T>(paper_controller_config()));
   replay<T, Controller<T>, Reference<T>>(state, ctrl);
 }
 BENCHMARK(BM_ControllerUpdate<double>)->Name("controller_update/runtime/double");
@@ -91,7 +92,7 @@ BENCHMARK(BM_ControllerUpdate<float>)->Name("controller_update/runtime/float");
 
 template <class T>
 void BM_ControllerUpdateBodyRates(benchmark::State& state) {
-  Controller<T> ctrl(cast_config<T>(paper_controller_config()));
+  Controller<T> ctrl(config_cast<T>(paper_controller_config()));
   replay<T, Controller<T>, Reference<T>, Rates::kBody>(state, ctrl);
 }
 BENCHMARK(BM_ControllerUpdateBodyRates<double>)->Name("controller_update_body_rates/runtime/double");

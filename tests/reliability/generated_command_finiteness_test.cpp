@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "design/common/config_cast.hpp"
 #include "design/spec/spec.hpp"
 #include "hostile_double.hpp"
 #include "hostile_float.hpp"
@@ -21,55 +22,6 @@
 
 namespace rotorforge::testing {
 namespace {
-
-template <class T>
-ControllerConfig<T> cast_config(const ControllerConfig<double>& d) {
-  ControllerConfig<T> c{};
-  const VehicleParams<double>& v = d.vehicle;
-  c.vehicle = VehicleParams<T>{T(v.mass), T(v.arm_length), T(v.thrust_coefficient), T(v.drag_torque_coefficient),
-                               {T(v.inertia[0]), T(v.inertia[1]), T(v.inertia[2])}, T(v.rotor_inertia),
-                               {T(v.rotational_drag[0]), T(v.rotational_drag[1]), T(v.rotational_drag[2])},
-                               {T(v.translational_drag[0]), T(v.translational_drag[1]), T(v.translational_drag[2])},
-                               T(v.gravity), {}, {}, {}, {}, T(v.motor_time_constant), T(v.thrust_curve)};
-  for (int i = 0; i < 4; ++i) {
-    c.vehicle.rotor_position[i][0] = T(v.rotor_position[i][0]);
-    c.vehicle.rotor_position[i][1] = T(v.rotor_position[i][1]);
-    c.vehicle.rotor_spin[i] = T(v.rotor_spin[i]);
-    c.vehicle.rotor_thrust_coefficient[i] = T(v.rotor_thrust_coefficient[i]);
-    c.vehicle.rotor_drag_torque_coefficient[i] = T(v.rotor_drag_torque_coefficient[i]);
-  }
-  const ControllerGains<double>& g = d.gains;
-  for (int i = 0; i < 3; ++i) {
-    c.gains.c[i] = T(g.c[i]);
-    c.gains.k[i] = T(g.k[i]);
-    c.gains.k_bs[i] = T(g.k_bs[i]);
-  }
-  for (int i = 0; i < 6; ++i) c.gains.rho[i] = T(g.rho[i]);
-  for (int i = 0; i < 3; ++i) {
-    c.gains.eta[i] = T(g.eta[i]);
-    c.gains.integral[i] = T(g.integral[i]);
-  }
-  c.gains.boundary_layer = T(g.boundary_layer);
-  c.gains.filter_frequency = T(g.filter_frequency);
-  c.gains.feedforward_frequency = T(g.feedforward_frequency);
-  c.gains.filter_damping = T(g.filter_damping);
-  c.gains.control_filter_bandwidth = T(g.control_filter_bandwidth);
-  c.switching = d.switching;
-  c.law = d.law;
-  c.control_filter = d.control_filter;
-  c.sample_period = T(d.sample_period);
-  c.max_rotor_speed = T(d.max_rotor_speed);
-  c.min_rotor_speed = T(d.min_rotor_speed);
-  c.max_tilt = T(d.max_tilt);
-  c.min_vertical_acceleration = T(d.min_vertical_acceleration);
-  c.desired_angle_raw = d.desired_angle_raw;
-  c.tilt_from_measured_yaw = d.tilt_from_measured_yaw;
-  for (int i = 0; i < 3; ++i) c.acceleration_limit[i] = T(d.acceleration_limit[i]);
-  c.yaw_governor_frequency = T(d.yaw_governor_frequency);
-  c.reference_ramp = T(d.reference_ramp);
-  c.integral_limit = T(d.integral_limit);
-  return c;
-}
 
 // The generated header's types are its own (NS::detail); copy the command across field by field.
 template <class T, class GenCommand>
@@ -87,7 +39,7 @@ template <class GenController, class GenReference, class T>
 void fly_generated(const char* name, long samples, std::uint64_t seed) {
   // The sliding-mode law, as `rotorforge generate SPEC` designs it.
   const spec::Spec s = spec::load_spec(ROTORFORGE_HOSTILE_SPEC);
-  const ControllerConfig<T> config = cast_config<T>(s.controller_config(AttitudeLaw::kSlidingMode, false));
+  const ControllerConfig<T> config = config_cast<T>(s.controller_config(AttitudeLaw::kSlidingMode, false));
   GenController generated;
   Controller<T> twin(config);
   Command<T> safe{{T(0), T(0), T(0), config.vehicle.gravity}, {}, kStatusNonFiniteInput};
