@@ -19,6 +19,7 @@ ControllerConfig<double> Design::controller_config() const noexcept {
   c.min_vertical_acceleration = min_vertical_acceleration;
   c.desired_angle_raw = desired_angle_raw;
   c.tilt_from_measured_yaw = tilt_from_measured_yaw;
+  c.thrust_scaling = thrust_scaling;
   c.acceleration_limit[2] = yaw_governor_acceleration;
   c.yaw_governor_frequency = yaw_governor_frequency;
   c.reference_ramp = reference_ramp;

@@ -76,6 +76,7 @@ struct Design {
   double min_rotor_speed = 0.0;    // [rad/s]
   bool desired_angle_raw = true;   // controller.desired_angle
   bool tilt_from_measured_yaw = true;  // controller.tilt_yaw
+  bool thrust_scaling = true;          // controller.thrust_scaling
   double yaw_governor_acceleration = 0.0;  // [rad/s^2]; 0: off
   double yaw_governor_frequency = 1.0;     // [rad/s]
   double reference_ramp = 0.0;     // [s]

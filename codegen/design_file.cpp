@@ -199,6 +199,7 @@ Json controller_json(const Design& d) {
   j["yaw_governor"] = Json{{"acceleration", d.yaw_governor_acceleration}, {"frequency", d.yaw_governor_frequency}};
   j["reference_ramp"] = d.reference_ramp;
   j["integral_limit"] = d.integral_limit;
+  j["thrust_scaling"] = d.thrust_scaling;
   j["gains"] = gains_json(d);
   return j;
 }
@@ -207,7 +208,7 @@ void read_controller(const JsonFields& in, const Json& root, Design& d) {
   const std::string P = "controller";
   const Json& j = in.object(root, P, "");
   in.only(j, {"law", "switching", "control_filter", "sample_period", "limits", "desired_angle", "tilt_yaw", "yaw_governor", "reference_ramp",
-              "integral_limit", "gains"},
+              "integral_limit", "thrust_scaling", "gains"},
           P);
   const std::string law = in.string(j, "law", P);
   if (!parse_law(law, d.law))
@@ -236,6 +237,7 @@ void read_controller(const JsonFields& in, const Json& root, Design& d) {
   d.yaw_governor_frequency = bounded_number(in, gov, "frequency", "controller.yaw_governor", "controller.yaw_governor.frequency");
   d.reference_ramp = bounded_number(in, j, "reference_ramp", P, "controller.reference_ramp");
   d.integral_limit = bounded_number(in, j, "integral_limit", P, "controller.integral_limit");
+  d.thrust_scaling = in.boolean(j, "thrust_scaling", P);
   d.max_tilt = bounded_number(in, limits, "max_tilt", L, "controller.max_tilt");
   d.min_vertical_acceleration =
       bounded_number(in, limits, "min_vertical_acceleration", L, "controller.min_vertical_acceleration");

@@ -22,8 +22,9 @@
 namespace rotorforge::codegen {
 
 constexpr const char* kDesignFormat = "rotorforge-design";
-constexpr int kDesignFormatVersion = 4;  // 2: rotor layout, limits and robustness terms; 3: motors;
-                                         // 4: the feedforward filter (gain command_filter.feedforward_frequency)
+constexpr int kDesignFormatVersion = 5;  // 2: rotor layout, limits and robustness terms; 3: motors;
+                                         // 4: the feedforward filter (gain command_filter.feedforward_frequency);
+                                         // 5: controller.thrust_scaling
 
 std::string write_design_json(const Design& d);
 

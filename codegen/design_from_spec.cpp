@@ -51,6 +51,7 @@ Design design_from_spec(const spec::Spec& s, const ControllerGains<double>& gain
   d.min_rotor_speed = s.controller.min_rotor_speed;
   d.desired_angle_raw = s.controller.desired_angle_raw;
   d.tilt_from_measured_yaw = s.controller.tilt_from_measured_yaw;
+  d.thrust_scaling = s.controller.thrust_scaling;
   d.yaw_governor_acceleration = s.controller.yaw_governor_acceleration;
   d.yaw_governor_frequency = s.controller.yaw_governor_frequency;
   d.reference_ramp = s.controller.reference_ramp;

@@ -110,6 +110,8 @@ Json settings_group(const Design& d, ScalarType t) {
   lines.push_back(line("max_tilt", scalar_literal(d.max_tilt, t), "limit on |phi_d| and |theta_d| [rad]"));
   lines.push_back(line("desired_angle_raw", d.desired_angle_raw ? "true" : "false",
                        d.desired_angle_raw ? "attitude error on the raw desired roll/pitch" : "attitude error on the filtered desired roll/pitch"));
+  lines.push_back(line("thrust_scaling", d.thrust_scaling ? "true" : "false",
+                       d.thrust_scaling ? "v2, v4 scaled by the z integral's thrust estimate" : "no thrust scaling"));
   lines.push_back(line("tilt_from_measured_yaw", d.tilt_from_measured_yaw ? "true" : "false",
                        d.tilt_from_measured_yaw ? "(41) inverted with the measured yaw" : "(41) inverted with psi_r (Remark 3.1)"));
   lines.push_back(line("acceleration_limit[2]", scalar_literal(d.yaw_governor_acceleration, t),

@@ -40,6 +40,7 @@ controller:                           # Section III; starting gains for the tune
   rho: [2.1, 2.1, 2.1, 2.1, 2.1, 2.1]
   integral: [1.1, 1.1, 1.1]           # integral action on the position errors (1/s^2)
   integral_limit: 1.0
+  thrust_scaling: true                # v2, v4 scaled by the z integral's thrust estimate (mass errors)
   k_bs: [12.5, 12.5, 5.5]             # standard backstepping, for comparison
   switching: saturation               # sign (as printed) | saturation | tanh
   boundary_layer: 0.021
@@ -61,6 +62,9 @@ tuning:
   monte_carlo: 2
   aggregate: mean
   parameters: [c, eta, rho, integral, command_filter.frequency, command_filter.feedforward_frequency]
+  bounds:                             # wider than the key table's: the tuner ends at c = 40 and a 5 rad/s filter
+    c: [0.5, 100]
+    command_filter.frequency: [1, 200]
 
 observer:                             # Section IV, take-off fault estimation
   model: takeoff                      # (58)-(60) with ERRATA item 12; takeoff-printed for (59) as printed

@@ -2,7 +2,7 @@
 // time:
 //   0. optional reference ramp-in from the start state (reference_ramp.hpp)
 //   1. position loop, backstepping with sliding manifolds (20)-(40) -> v2, v4, v6, with
-//      optional integral action (position_backstepping.hpp)
+//      optional integral action and thrust scaling (position_backstepping.hpp)
 //   2. desired roll, pitch and thrust U4 by the exact inverse of (41) (ERRATA item 11),
 //      clamped for v6 <= min and for the tilt limit. (41) holds with the vehicle's own yaw
 //      x5; the paper replaces it by psi_r (Remark 3.1, tilt_from_measured_yaw false). With
@@ -82,6 +82,9 @@ struct ControllerConfig {
   bool tilt_from_measured_yaw = false;  // step 2 with the measured psi instead of psi_r
   T reference_ramp = T(0);       // ramp-in time [s] (0: none)
   T integral_limit = T(1);       // bound on lambda zeta of the integral action [m/s]
+  // Scale the lateral requests v2, v4 by the thrust effectiveness the z integral estimates
+  // (position_backstepping.hpp); no effect without z integral action.
+  bool thrust_scaling = false;
   // Limits on the desired roll, pitch and yaw accelerations [rad/s^2] (command filters and
   // yaw governor); 0: none (the paper). The design sets them to a share of the authority.
   T acceleration_limit[3] = {T(0), T(0), T(0)};
@@ -118,7 +121,7 @@ class Controller {
       : config_(config), model_(ModelCoefficients<T>::from(config.vehicle)),
         mixer_(config.vehicle, config.max_rotor_speed, config.min_rotor_speed) {
     const ControllerGains<T>& g = config.gains;
-    position_.configure(model_, g.rho, g.integral, config.integral_limit);
+    position_.configure(model_, g.rho, g.integral, config.integral_limit, config.thrust_scaling);
     smc_.configure(model_, g.c, g.k, g.eta, config.switching, g.boundary_layer);
     ramp_.configure(config.reference_ramp, config.sample_period);
     backstepping_.configure(model_, g.c, g.k_bs);

@@ -21,6 +21,22 @@
 // steady error. Anti-windup: zeta is integrated only when the caller says the command was
 // delivered (no allocation limit, no attitude clamp), and |lambda zeta| is held within
 // integral_limit [m/s], so a saturated phase cannot wind it up.
+//
+// Thrust scaling (thrust_scaling, with lambda_z > 0). A thrust error is not an additive
+// disturbance of z alone: with the plant's mass theta times the model's (or its rotors
+// 1/theta as effective), (41) delivers v / theta on every axis, so the z integral restores
+// the vertical acceleration while the lateral ones stay theta times short (on the paper's
+// helix, 1 m/s^2 of centripetal acceleration 9 % short is 9 mm of error at rho = 3). At a
+// steady climb the z integral's share of v6, rho6 lambda_z zeta_z, settles at
+// (theta - 1)(g + a11 z12), so
+//   theta^ = 1 + rho6 lambda_z zeta_z / g
+// estimates theta (to the drag term a11 z12 / g, 1e-4 on the helix), and v2, v4 are scaled by
+// it. The delivered lateral virtual controls are then (theta^ / theta) v2, v4: once zeta_z has
+// settled they are those of (41), and each lateral channel has the decrease (40) (or that of
+// V_I above) with the vertical one's V_I unchanged (certainty equivalence; zeta_z is slow
+// beside the loop's poles, and |theta^ - 1| <= rho6 integral_limit / g is bounded by the
+// anti-windup). theta^ does not change the desired angles' direction for a pure mass error,
+// only their size: both components of the tilt ratio scale by theta.
 #ifndef ROTORFORGE_RUNTIME_POSITION_BACKSTEPPING_HPP
 #define ROTORFORGE_RUNTIME_POSITION_BACKSTEPPING_HPP
 
@@ -51,10 +67,13 @@ class PositionBackstepping {
     configure(model, rho, none, T(0));
   }
   // lambda [1/s^2] per channel (0: no integral action), integral_limit [m/s] on lambda zeta.
+  // thrust_scaling: scale v2, v4 by the z integral's estimate of the thrust effectiveness.
   void configure(const ModelCoefficients<T>& model, const T (&rho)[6], const T (&lambda)[3],
-                 T integral_limit) noexcept {
+                 T integral_limit, bool thrust_scaling = false) noexcept {
     for (int i = 0; i < 6; ++i) rho_[i] = rho[i];
     for (int j = 0; j < 3; ++j) lambda_[j] = lambda[j] > T(0) ? lambda[j] : T(0);
+    // Without z integral action theta^ = 1: skip the two products (a firmware's budget).
+    thrust_scaling_ = thrust_scaling && lambda_[2] > T(0) && model.gravity > T(0);
     integral_limit_ = integral_limit > T(0) ? integral_limit : T(0);
     reset();
     // Per channel: drag a9, a10, a11 and the constant term (g for z only).
@@ -83,7 +102,17 @@ class PositionBackstepping {
       out.surface[j] = sp;
       out.virtual_control[j] = dv_odd + z + bias_[j] + drag_[j] * vel + rho_b * sp;
     }
+    if (thrust_scaling_) {
+      const T theta = thrust_scale();
+      out.virtual_control[0] *= theta;
+      out.virtual_control[1] *= theta;
+    }
     return out;
+  }
+
+  // theta^ = 1 + rho6 lambda_z zeta_z / g (see the header comment); 1 without thrust scaling.
+  T thrust_scale() const noexcept {
+    return thrust_scaling_ ? T(1) + rho_[5] * lambda_[2] * zeta_[2] / bias_[2] : T(1);
   }
 
   // v2, v4, v6 with every error zero: what the reference alone asks of (41), the
@@ -114,6 +143,7 @@ class PositionBackstepping {
   T lambda_[3] = {};
   T zeta_[3] = {};
   T integral_limit_ = T(0);
+  bool thrust_scaling_ = false;
   T drag_[3] = {};
   T bias_[3] = {};
 };

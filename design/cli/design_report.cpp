@@ -191,10 +191,21 @@ std::string design_report_markdown(const DesignReport& r) {
       << switching_name(s.controller.switching)
       << "`) against the sign law of (19) at the same gains, design plant:\n\n| scenario | shipped | sign | ratio |\n"
          "| --- | ---: | ---: | ---: |\n";
-    for (const ChatteringRow& c : v.chattering)
+    std::string filtered;
+    for (const ChatteringRow& c : v.chattering) {
       o << "| " << c.scenario << " | " << num(c.shipped) << " | " << num(c.sign) << " | " << num(100 * c.ratio(), "%.3g")
         << " % |\n";
+      const sim::Scenario* sc = sim::find_scenario(s.scenarios, c.scenario);
+      if (sc && sc->control_filter) filtered += (filtered.empty() ? "" : ", ") + c.scenario;
+    }
     o << "\n";
+    // Both columns of a run with the control filter are the filter's output: b/(s+b) has
+    // already removed most of the sign law's switching, so that ratio says little about the
+    // switching function.
+    if (!filtered.empty())
+      o << "With the control filter (" << filtered << ") both columns are the output of its b/(s+b) filter, which "
+           "already smooths the sign law's switching: that ratio compares two filtered signals, not the switching "
+           "functions.\n\n";
   }
   if (!v.faults.empty()) {
     o << "### Fault estimation (Section V.B)\n\n| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "

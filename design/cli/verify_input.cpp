@@ -29,6 +29,7 @@ void apply_design(const codegen::Design& d, spec::Spec& s) {
   c.min_rotor_speed = d.min_rotor_speed;
   c.desired_angle_raw = d.desired_angle_raw;
   c.tilt_from_measured_yaw = d.tilt_from_measured_yaw;
+  c.thrust_scaling = d.thrust_scaling;
   c.yaw_governor_acceleration = d.yaw_governor_acceleration;
   c.yaw_governor_frequency = d.yaw_governor_frequency;
   c.reference_ramp = d.reference_ramp;

@@ -56,6 +56,7 @@ ControllerConfig<T> config_cast(const ControllerConfig<double>& d) {
   c.min_vertical_acceleration = T(d.min_vertical_acceleration);
   c.desired_angle_raw = d.desired_angle_raw;
   c.tilt_from_measured_yaw = d.tilt_from_measured_yaw;
+  c.thrust_scaling = d.thrust_scaling;
   c.reference_ramp = T(d.reference_ramp);
   c.integral_limit = T(d.integral_limit);
   for (int i = 0; i < 3; ++i) c.acceleration_limit[i] = T(d.acceleration_limit[i]);

@@ -188,6 +188,9 @@ std::vector<KeyInfo> make_table() {
   t.push_back(gain(list("controller.integral", yaml_list(g0.integral, 3), 3, 0, 1e4, false, "1/s^2",
                         "lambda_x, lambda_y, lambda_z, integral action on the position errors (0: off, the paper)"), 0.01, 20));
   t.push_back(num("controller.integral_limit", "1.0", 0, 1e3, true, "m/s", "Anti-windup bound on lambda zeta of the integral action"));
+  t.push_back(boolean("controller.thrust_scaling", "true",
+                      "Scale the lateral requests by the thrust effectiveness the z integral estimates (a mass or rotor "
+                      "error; no effect without z integral action)"));
   t.push_back(str("controller.desired_angle", "raw", "raw|filtered",
                   "Attitude error on the raw desired roll/pitch (only their derivatives filtered, as the paper's text) "
                   "or on the command filter's output"));

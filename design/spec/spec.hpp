@@ -41,6 +41,7 @@ struct ControllerSettings {
   double yaw_governor_frequency = 1.0;
   double reference_ramp = 0.0;
   double integral_limit = 1.0;
+  bool thrust_scaling = true;
 };
 
 struct TuningSettings {

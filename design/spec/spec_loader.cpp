@@ -409,6 +409,7 @@ ControllerConfig<double> Spec::controller_config(AttitudeLaw law, bool control_f
   c.yaw_governor_frequency = controller.yaw_governor_frequency;
   c.reference_ramp = controller.reference_ramp;
   c.integral_limit = controller.integral_limit;
+  c.thrust_scaling = controller.thrust_scaling;
   return c;
 }
 
@@ -490,6 +491,7 @@ Spec load_spec_text(const std::string& text, const std::string& file) {
   L.numbers("controller.eta", c.gains.eta);
   L.numbers("controller.integral", c.gains.integral);
   c.integral_limit = L.number("controller.integral_limit");
+  c.thrust_scaling = L.flag("controller.thrust_scaling");
   c.desired_angle_raw = L.text("controller.desired_angle") == "raw";
   c.tilt_from_measured_yaw = L.text("controller.tilt_yaw") == "measured";
   // Read before the yaw governor, whose automatic limit is a share of the yaw authority.

@@ -55,12 +55,16 @@ enum class Actuation {
 };
 
 // Flies the reference from hover at the origin for `duration` seconds; errors are taken
-// over [window_start, duration].
+// over [window_start, duration]. The plant's mass is plant_mass_scale times the
+// controller's model's.
 template <class T>
 TrackingResult fly_paper_reference(const ControllerConfig<T>& config, Actuation actuation,
-                                   double duration = 20.0, double window_start = 5.0) {
+                                   double duration = 20.0, double window_start = 5.0,
+                                   double plant_mass_scale = 1.0) {
   Controller<T> controller(config);
-  const TestPlant plant;
+  VehicleParams<double> plant_vehicle = paper_vehicle<double>();
+  plant_vehicle.mass *= plant_mass_scale;
+  const TestPlant plant(plant_vehicle);
   const double h = static_cast<double>(config.sample_period);
   const int steps = static_cast<int>(std::lround(duration / h));
   double x[12] = {};
