@@ -27,7 +27,7 @@
 //   4. attitude law: sliding mode (43) (with the optional proportional reaching term) or the
 //      standard backstepping law
 //   5. optional b/(s+b) filter on U1..U3 (Section V, Fig. 5(b))
-//   6. U4 minus the thrust-fault estimate, then the mixer: the prioritised allocation of
+//   6. U1..U4 minus the input-fault estimates (U4 only: the take-off's thrust fault), then the mixer: the prioritised allocation of
 //      allocation.hpp within the rotor limits -> Omega_i^2. motor_outputs() turns them into
 //      rotor speeds, thrusts and normalised motor commands (motor_outputs.hpp).
 // The gyroscopic speed varpi in the drift terms comes from the previous command's applied
@@ -149,14 +149,29 @@ class Controller {
   // Back to the state after construction: filters empty, varpi = 0, no fault estimate.
   void reset() noexcept {
     reset_filters();
-    fault_estimate_ = T(0);
+    for (int i = 0; i < 4; ++i) fault_estimate_[i] = T(0);
+    fault_estimate_finite_ = true;
     for (int i = 0; i < 4; ++i) last_rotor_speed_squared_[i] = T(0);
     diagnostics_ = ControllerDiagnostics<T>{};
   }
 
   // f_hat [m/s^2], the estimated additive thrust fault of (59); subtracted from U4 before
   // mixing (fault-tolerant take-off). A non-finite value is treated as non-finite input.
-  void set_thrust_fault_estimate(T f_hat) noexcept { fault_estimate_ = f_hat; }
+  void set_thrust_fault_estimate(T f_hat) noexcept {
+    for (int i = 0; i < 3; ++i) fault_estimate_[i] = T(0);
+    fault_estimate_[3] = f_hat;
+    fault_estimate_finite_ = std::isfinite(f_hat);
+  }
+  // f_hat[i], the estimated additive faults on U1..U4 [rad/s^2, m/s^2] (an all-rotor fault
+  // observer, design/lmi/rotor_fault_model.hpp); each is subtracted from its input before
+  // mixing (fault-tolerant flight). A non-finite entry is treated as non-finite input.
+  void set_input_fault_estimates(const T (&f_hat)[4]) noexcept {
+    fault_estimate_finite_ = true;
+    for (int i = 0; i < 4; ++i) {
+      fault_estimate_[i] = f_hat[i];
+      fault_estimate_finite_ = fault_estimate_finite_ && std::isfinite(f_hat[i]);
+    }
+  }
 
   Command<T> update(const T (&x_in)[12], const Reference<T>& r_in) noexcept {
     if (!inputs_finite(x_in, r_in)) return fail_safe(kStatusNonFiniteInput | singular_bit(x_in));
@@ -205,7 +220,8 @@ class Controller {
                      : backstepping_.compute(x, d.gyro_speed, d.target, torque);
     if (config_.control_filter) control_filter_.update(torque);
 
-    Command<T> cmd{{torque[0], torque[1], torque[2], d.desired.thrust - fault_estimate_},
+    Command<T> cmd{{torque[0] - fault_estimate_[0], torque[1] - fault_estimate_[1], torque[2] - fault_estimate_[2],
+                    d.desired.thrust - fault_estimate_[3]},
                    {T(0), T(0), T(0), T(0)},
                    status};
     d.allocation = mixer_.allocate(cmd.u, d.requested_rotor_speed_squared, cmd.rotor_speed_squared);
@@ -286,7 +302,8 @@ class Controller {
   }
 
   bool inputs_finite(const T (&x)[12], const Reference<T>& r) const noexcept {
-    bool ok = std::isfinite(fault_estimate_);
+    // The estimates were checked when they were set (once, not at every update).
+    bool ok = fault_estimate_finite_;
     for (int i = 0; i < kStateSize; ++i) ok = ok && std::isfinite(x[i]);
     for (int j = 0; j < 3; ++j) {
       ok = ok && std::isfinite(r.position[j]) && std::isfinite(r.velocity[j]) &&
@@ -346,7 +363,8 @@ class Controller {
   T singular_limit_ = T(0);
   Command<T> safe_{};
   T safe_requested_[4] = {};
-  T fault_estimate_ = T(0);
+  T fault_estimate_[4] = {T(0), T(0), T(0), T(0)};
+  bool fault_estimate_finite_ = true;
   T last_rotor_speed_squared_[4] = {};
   ControllerDiagnostics<T> diagnostics_{};
 };

@@ -1,7 +1,7 @@
 set(ROTORFORGE_CLI_SOURCES common_options.cpp simulate_command.cpp spec_command.cpp compare_command.cpp
     did_you_mean_cli.cpp completion_command.cpp)
 foreach(f lmi_command.cpp lmi_heartbeat.cpp lmi_subcommand.cpp tune_subcommand.cpp generate_subcommand.cpp design_subcommand.cpp
-        design_verification.cpp design_report.cpp verify_subcommand.cpp verify_input.cpp verify_campaign.cpp campaign_report.cpp)
+        design_verification.cpp design_report.cpp rotor_fault_report.cpp verify_subcommand.cpp verify_input.cpp verify_campaign.cpp campaign_report.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND ROTORFORGE_CLI_SOURCES ${f})
   endif()

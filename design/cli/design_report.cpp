@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/cli/rotor_fault_report.hpp"
 #include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/common/text_checks.hpp"
@@ -218,6 +219,7 @@ std::string design_report_markdown(const DesignReport& r) {
     }
     o << "\n";
   }
+  o << rotor_fault_section(v.rows);
   if (r.unflyable.empty()) {
     o << "Flyable: no run of the tuning set diverged, and no noise-free one asked the rotors beyond their limits after t = "
       << num(s.simulation.transient) << " s.\n\n";

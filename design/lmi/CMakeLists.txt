@@ -15,6 +15,7 @@ add_library(rotorforge_lmi
   design_lmis.cpp
   design_observer.cpp
   builtin_models.cpp
+  rotor_fault_model.cpp
   observer_json.cpp
   observer_yaml.cpp
 )

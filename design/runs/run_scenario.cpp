@@ -1,6 +1,7 @@
 #include "design/runs/run_scenario.hpp"
 
 #include "design/common/errors.hpp"
+#include "design/runs/rotor_observer_design.hpp"
 #include "design/spec/key_table.hpp"
 
 namespace rotorforge::runs {
@@ -63,6 +64,14 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains
       opt.controller == ControllerKind::kBsmc ? AttitudeLaw::kSlidingMode : AttitudeLaw::kBackstepping;
   ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
   cfg.gains = gains;
+  if (scenario.rotor_loss.active()) {
+    // The all-rotor observer is the vehicle's own (designed here, once per vehicle).
+    RotorFaultController ctrl(cfg, rotor_observer_for(spec.vehicle, cfg.sample_period).gains,
+                              scenario.fault_compensation);
+    if (!ctrl.configured())
+      throw InputError(spec.file, 0, "scenarios", "the all-rotor fault observer could not be configured");
+    return sim::simulate(scenario, spec.vehicle, ctrl, so);
+  }
   if (opt.observer) {
     ObservedController ctrl(cfg, *opt.observer, scenario.fault_compensation);
     if (!ctrl.configured())

@@ -1,4 +1,4 @@
-add_library(rotorforge_sim STATIC reference.cpp noise.cpp fault.cpp scenario.cpp metrics.cpp
+add_library(rotorforge_sim STATIC reference.cpp noise.cpp fault.cpp scenario.cpp metrics.cpp input_fault_metrics.cpp
             trace.cpp simulator.cpp input_replay.cpp metrics_json.cpp
             csv_columns.cpp min_snap.cpp polynomial_trajectory.cpp waypoint_reference.cpp
             smoothing_spline.cpp sample_reference.cpp builtin_missions.cpp wind.cpp sensor_noise.cpp)

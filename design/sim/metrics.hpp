@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "design/model/plant.hpp"
+#include "design/sim/input_fault_metrics.hpp"
 #include "runtime/types.hpp"
 
 namespace rotorforge::sim {
@@ -65,6 +66,7 @@ struct Metrics {
   double fault_error_from = 10.0;
   std::vector<double> fault_settling_times;  // per fault step; NaN when it never settles
   double rms_altitude_error = 0.0;           // over the window, for take-off comparisons
+  InputFaultMetrics input_faults;            // with the all-rotor fault observer
 };
 
 // Accumulates Metrics at the control instants of a run.

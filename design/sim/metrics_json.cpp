@@ -56,6 +56,19 @@ nlohmann::json to_json(const Metrics& m) {
     for (double v : m.fault_settling_times) st.push_back(number_or_null(v));
     j["fault_settling_times"] = st;
   }
+  if (m.input_faults.present) {
+    // The all-rotor observer's figures per channel (U1, U2, U3, vertical acceleration).
+    const InputFaultMetrics& f = m.input_faults;
+    auto list = [&](const std::array<double, 4>& v) {
+      nlohmann::json a = nlohmann::json::array();
+      for (double x : v) a.push_back(number_or_null(x));
+      return a;
+    };
+    j["input_faults"] = {{"onset", f.onset},
+                         {"max_fault", list(f.max_fault)},
+                         {"settling_times", list(f.settling_time)},
+                         {"rms_errors", list(f.rms_error)}};
+  }
   return j;
 }
 

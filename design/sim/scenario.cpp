@@ -19,6 +19,15 @@ VehicleParams<double> Scenario::plant_params(const VehicleParams<double>& nomina
   return p;
 }
 
+VehicleParams<double> Scenario::plant_params_after_loss(const VehicleParams<double>& nominal) const noexcept {
+  VehicleParams<double> p = plant_params(nominal);
+  if (rotor_loss.active()) {
+    p.rotor_thrust_coefficient[rotor_loss.rotor - 1] *= 1.0 - rotor_loss.fraction;
+    p.rotor_drag_torque_coefficient[rotor_loss.rotor - 1] *= 1.0 - rotor_loss.fraction;
+  }
+  return p;
+}
+
 namespace {
 
 Scenario paper(const char* name, const char* description) {
@@ -100,6 +109,20 @@ std::vector<Scenario> make_builtins() {
     Scenario s = *find_scenario(v, base);
     s.name += "-ftc";
     s.description += "; fault compensated with the observer's estimate";
+    s.fault_compensation = true;
+    v.push_back(s);
+  }
+  // All-rotor faults: rotor 1 loses 20 % / 40 % of its effectiveness at t = 5 s during the
+  // helix; the all-rotor observer estimates the faults on U1..U4, and the -ftc variants
+  // subtract them.
+  for (int percent : {20, 40}) {
+    const std::string n = std::to_string(percent);
+    Scenario s = paper(("helix-rotor1-loss-" + n).c_str(), "");
+    s.description = "Scenario I; rotor 1 loses " + n + " % of its thrust and drag torque at t = 5 s (estimated, not compensated)";
+    s.rotor_loss = RotorLoss{1, percent / 100.0, 5.0};
+    v.push_back(s);
+    s.name += "-ftc";
+    s.description = "Scenario I; rotor 1 loses " + n + " % at t = 5 s, compensated with the all-rotor observer's estimates";
     s.fault_compensation = true;
     v.push_back(s);
   }

@@ -19,6 +19,7 @@
 
 #include "design/model/motor_lag.hpp"
 #include "design/model/plant.hpp"
+#include "design/sim/input_fault_metrics.hpp"
 #include "design/sim/metrics.hpp"
 #include "design/sim/scenario.hpp"
 #include "design/sim/sensor_noise.hpp"
@@ -71,6 +72,13 @@ struct has_fault_estimate : std::false_type {};
 template <class C>
 struct has_fault_estimate<C, std::void_t<decltype(std::declval<const C&>().fault_estimate())>>
     : std::true_type {};
+// Controllers with an all-rotor fault observer: input_fault_estimates() gives f_hat on U1..U3
+// and on the vertical acceleration (design/runs/rotor_fault_controller.hpp).
+template <class C, class = void>
+struct has_input_fault_estimates : std::false_type {};
+template <class C>
+struct has_input_fault_estimates<C, std::void_t<decltype(std::declval<const C&>().input_fault_estimates())>>
+    : std::true_type {};
 // Controllers that say which yaw their attitude law tracks (the yaw governor's target).
 template <class C, class = void>
 struct has_yaw_target : std::false_type {};
@@ -82,7 +90,16 @@ template <class Ctrl>
 SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nominal, Ctrl& ctrl,
                           const SimulationOptions& opt) {
   constexpr bool kFault = detail::has_fault_estimate<Ctrl>::value;
+  constexpr bool kInputFault = detail::has_input_fault_estimates<Ctrl>::value;
   const model::Plant plant(sc.plant_params(nominal), opt.plant);
+  // A rotor loss switches the plant at its time; the true input faults are what the damaged
+  // rotors take from the inputs the intact ones would give, at the same rotor speeds.
+  const bool loss = sc.rotor_loss.active();
+  const model::Plant damaged(sc.plant_params_after_loss(nominal), opt.plant);
+  const Mixer<double> intact_mixer(plant.params(), std::numeric_limits<double>::infinity());
+  const Mixer<double> damaged_mixer(damaged.params(), std::numeric_limits<double>::infinity());
+  InputFaultAccumulator input_faults(loss ? sc.rotor_loss.time : 0.0);
+  double true_input_fault[4] = {0, 0, 0, 0};
   BandLimitedNoise noise(sc.noise);
   const bool windy = sc.wind.enabled(), noisy_sensors = sc.sensor_noise.enabled();
   WindField wind(sc.wind, plant.params());
@@ -96,8 +113,10 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
   const long per_control = std::max(1L, std::lround(opt.control_period / opt.step));
   const long per_trace = opt.trace_period > 0 ? std::max(1L, std::lround(opt.trace_period / opt.step)) : 0;
 
-  SimulationResult res{Metrics{}, Trace(kFault ? std::vector<std::string>{"f", "f_hat"}
-                                               : std::vector<std::string>{})};
+  std::vector<std::string> extra_columns;
+  if (kFault) extra_columns = {"f", "f_hat"};
+  if (kInputFault) extra_columns = {"f_1", "f_2", "f_3", "f_4", "f_hat_1", "f_hat_2", "f_hat_3", "f_hat_4"};
+  SimulationResult res{Metrics{}, Trace(extra_columns)};
   if (per_trace && !opt.trace_file.empty()) res.trace.stream_to(opt.trace_file);
   else if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
   res.metrics.scenario = sc.name;
@@ -140,6 +159,17 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
       if constexpr (detail::has_yaw_target<Ctrl>::value) acc.on_control_step(t, control_dt, x, ref, cmd, ctrl.yaw_target());
       else acc.on_control_step(t, control_dt, x, ref, cmd);
       if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
+      if constexpr (kInputFault) {
+        for (double& v : true_input_fault) v = 0.0;
+        if (loss && t >= sc.rotor_loss.time) {
+          double u_intact[4], u_damaged[4];
+          intact_mixer.to_inputs(in.rotor_speed_squared, u_intact);
+          damaged_mixer.to_inputs(in.rotor_speed_squared, u_damaged);
+          for (int i = 0; i < 4; ++i) true_input_fault[i] = u_damaged[i] - u_intact[i];
+          true_input_fault[3] *= std::cos(x[kPhi]) * std::cos(x[kTheta]);  // as a vertical acceleration
+        }
+        input_faults.on_sample(t, true_input_fault, ctrl.input_fault_estimates());
+      }
     }
     if (per_trace && k % per_trace == 0) {
       int n = 0;
@@ -161,18 +191,23 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
         row[n++] = f;
         row[n++] = ctrl.fault_estimate();
       }
+      if constexpr (kInputFault) {
+        for (double v : true_input_fault) row[n++] = v;
+        for (double v : ctrl.input_fault_estimates()) row[n++] = v;
+      }
       res.trace.append(row);
     }
     if (k >= steps) break;
     noise.sample(t, in.acceleration_disturbance);
     if (windy) wind.add_acceleration(t, in.acceleration_disturbance);
     in.thrust_fault = f;
+    const model::Plant& flying = loss && t >= sc.rotor_loss.time ? damaged : plant;
     if (lag.active()) {
       lagged = in;
       lag.step(in.rotor_speed_squared, lagged.rotor_speed_squared);
-      rk4_step(plant, lagged, opt.step, x);
+      rk4_step(flying, lagged, opt.step, x);
     } else {
-      rk4_step(plant, in, opt.step, x);
+      rk4_step(flying, in, opt.step, x);
     }
     // Divergence is detected at the step it happens, with the time and the state. A law whose
     // command the controller had to reject as absurd (kStatusCommandRejected) is no flight
@@ -190,6 +225,7 @@ SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nomin
     }
   }
   acc.finish(res.metrics, x, ref);
+  if constexpr (kInputFault) res.metrics.input_faults = input_faults.finish();
   res.trace.close_stream();
   if (res.metrics.window_steps == 0) {
     char why[200];

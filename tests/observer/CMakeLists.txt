@@ -4,6 +4,13 @@ target_link_libraries(rotorforge_observer_tests PRIVATE rotorforge_lmi rotorforg
 target_compile_options(rotorforge_observer_tests PRIVATE ${ROTORFORGE_WARNINGS})
 gtest_discover_tests(rotorforge_observer_tests)
 
+# The all-rotor fault observer and fault-tolerant flight with it (needs the simulator).
+add_executable(rotorforge_rotor_fault_tests rotor_fault_test.cpp)
+target_link_libraries(rotorforge_rotor_fault_tests PRIVATE rotorforge_runs rotorforge_lmi GTest::gtest_main)
+target_include_directories(rotorforge_rotor_fault_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorforge_rotor_fault_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_rotor_fault_tests)
+
 # Compile-only: the observer under the generated header's strict flags, float and double.
 add_library(rotorforge_fault_observer_strict OBJECT fault_observer_strict.cpp)
 target_link_libraries(rotorforge_fault_observer_strict PRIVATE rotorforge_runtime)
