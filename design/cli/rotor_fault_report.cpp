@@ -33,7 +33,10 @@ std::string rotor_fault_section(const std::vector<sim::Metrics>& rows) {
         << fmt(m.input_faults.onset) << " s; the all-rotor fault observer (8 states, a fault on each of U1..U3 and "
            "on the vertical acceleration, design/lmi/rotor_fault_model.hpp) estimates them and the `-ftc` runs subtract "
            "the estimates. Settling: within 5 % of each channel's largest fault (`-`: the loss does not reach that "
-           "channel); RMS position error over the window against paper-I's on the same law and plant.\n\n"
+           "channel); RMS position error over the window against paper-I's on the same law and plant. The observer's "
+           "model is (9); on the rigid-body plant ((2b), (4)) the difference between the two is estimated as part of the "
+           "fault, which on the channels the loss barely reaches (pitch, yaw) is more than 5 % of the rotor's own "
+           "share, so those may not settle by that measure.\n\n"
            "| scenario | law | plant | RMS position error [m] | x intact | settling U1, U2, U3, thrust [s] | "
            "diverged |\n| --- | --- | --- | ---: | ---: | --- | --- |\n";
       any = true;
