@@ -29,6 +29,12 @@ if(TARGET rotorforge AND TARGET rotorforge_codegen AND EXISTS ${PROJECT_SOURCE_D
   target_compile_definitions(bench_controller PRIVATE ROTORFORGE_BENCH_GENERATED_HEADER=1)
 endif()
 rotorforge_bench(bench_simulation bench_simulation.cpp)
+if(TARGET rotorforge_verify)
+  # The batched engine against the scalar one, on a campaign's draws and on the paper's case.
+  rotorforge_bench(bench_batch bench_batch.cpp)
+  target_link_libraries(bench_batch PRIVATE rotorforge_verify)
+  target_compile_definitions(bench_batch PRIVATE ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 if(TARGET rotorforge_tuning)
   rotorforge_bench(bench_tuning bench_tuning.cpp)
@@ -46,6 +52,7 @@ if(TARGET rotorforge_lmi)
   target_link_libraries(export_bench_inputs PRIVATE rotorforge_bench_common rotorforge_bench_observer
                         nlohmann_json::nlohmann_json)
   target_compile_options(export_bench_inputs PRIVATE ${ROTORFORGE_WARNINGS})
+  target_compile_definitions(export_bench_inputs PRIVATE ROTORFORGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   list(APPEND ROTORFORGE_BENCH_TARGETS export_bench_inputs)
 endif()
 

@@ -1,8 +1,12 @@
 // Writes what the Python comparisons (bench/compare/) need, so that they fly and solve
 // exactly what the C++ benchmarks do, from one source:
-//   OUT_DIR/paper_case.json    the built-in spec's vehicle, controller settings, RK4 step,
-//                              metrics window and paper-I duration, and the RMS position
-//                              error rotorforge's own run of paper-I gives
+//   OUT_DIR/paper_case.json    examples/paper-original.yaml's vehicle, controller settings,
+//                              RK4 step, metrics window and paper-I duration, and the RMS
+//                              position error rotorforge's own run of paper-I gives. The
+//                              paper's law with ideal actuators, not the built-in design's
+//                              richer law with clipped rotors: the Python ports fly the
+//                              paper's law, so both sides of the comparison fly the same
+//                              case (bench_batch's closed_loop_*/paper-original rows)
 //   OUT_DIR/lmi_problems.json  the observer problems of bench_lmi (observer_problems.hpp)
 //                              with the strict margin design_observer solves (51) with,
 //                              posed with the min_gain objective
@@ -39,9 +43,9 @@ json matrix(const Eigen::MatrixXd& m) {
 json triple(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
 
 json paper_case() {
-  const spec::Spec& s = bench::paper_spec();
-  const sim::Scenario& sc = bench::paper_scenario("paper-I");
-  const ControllerConfig<double> c = bench::paper_controller_config();
+  const spec::Spec s = spec::load_spec(ROTORFORGE_SOURCE_DIR "/examples/paper-original.yaml");
+  const sim::Scenario& sc = *sim::find_scenario(s.scenarios, "paper-I");
+  const ControllerConfig<double> c = s.controller_config(AttitudeLaw::kSlidingMode, sc.control_filter);
   const VehicleParams<double>& v = s.vehicle;
   const ControllerGains<double>& g = c.gains;
   runs::RunOptions opt;

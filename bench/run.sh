@@ -38,7 +38,7 @@ rm -rf "$OUT"
 mkdir -p "$OUT"
 uptime >"$OUT/load_before.txt"
 
-for b in bench_controller bench_plant bench_simulation bench_tuning bench_lmi; do
+for b in bench_controller bench_plant bench_simulation bench_batch bench_tuning bench_lmi; do
   exe="$BUILD/bench/$b"
   if [[ ! -x "$exe" ]]; then
     echo "run.sh: $b was not built (its layer is missing); its rows will say not measured" >&2

@@ -94,9 +94,18 @@ class Report:
         self.targets.append((name, measured, verdict))
 
 
-def verify_section(data, numpy_ns=None, own_table=True):
+def batch_rates(batch, case):
+    """(batched, scalar) vehicle-steps per second of bench_batch's rows for `case`, or None."""
+    b, sc = (batch or {}).get(f"closed_loop_batch/{case}"), (batch or {}).get(f"closed_loop_scalar/{case}")
+    if not b or not sc:
+        return None
+    return b["vehicle_steps_per_second"], sc["vehicle_steps_per_second"]
+
+
+def verify_section(data, batch=None, numpy_ns=None, own_table=True):
     """RESULTS.md's section on verification campaigns (bench/verify_campaign.sh), as a Report
-    whose targets are also returned for the main table."""
+    whose targets are also returned for the main table. batch: bench_batch's medians (the
+    batched engine against the scalar one, measured in one program)."""
     r = Report()
     med = lambda runs, key: statistics.median(x[key] for x in runs)
     c = data["campaign_1000_threads_2"]
@@ -104,13 +113,24 @@ def verify_section(data, numpy_ns=None, own_table=True):
     wall = med(c, "wall_s")
     rate_core = 200 * data["steps_per_draw"] / med(one, "cpu_s")
     r.target("1000 draws x 20 s of paper-I-like flight on 2 cores <= 10 s wall", f"{wall:.1f} s", wall <= 10)
-    r.target(">= 4 M vehicle-steps/s per core in the batched engine (>= 1.5x the scalar closed loop)",
-             f"no batched (SIMD) engine: the scalar engine runs {rate_core / 1e6:.2f} M vehicle-steps/s per core "
-             "in a campaign", False)
-    if numpy_ns:
-        ns = 1e9 / rate_core
-        r.target(">= 2x the batched numpy loop per vehicle-step",
-                 f"{numpy_ns / ns:.2f}x ({ns:.0f} ns vs {numpy_ns:.0f} ns, scalar engine)", numpy_ns / ns >= 2)
+    name = ">= 4 M vehicle-steps/s per core in the batched engine (>= 1.5x the scalar closed loop)"
+    rates = batch_rates(batch, "design")
+    if rates:
+        rb, rs = rates
+        r.target(name, f"{rb / 1e6:.2f} M/s ({1e9 / rb:.0f} ns per vehicle-step), {rb / rs:.2f}x the scalar "
+                 f"engine's {rs / 1e6:.2f} M/s on the same draws (bench_batch); in a whole campaign "
+                 f"{rate_core / 1e6:.2f} M/s per core", rb >= 4e6 and rb / rs >= 1.5)
+    else:
+        r.target(name, "not measured: bench_batch did not run", None)
+    name = ">= 2x the batched numpy loop per vehicle-step"
+    rates = batch_rates(batch, "paper-original")
+    if numpy_ns and rates:
+        ns = 1e9 / rates[0]
+        r.target(name, f"{numpy_ns / ns:.2f}x ({ns:.0f} ns vs {numpy_ns:.0f} ns; both fly the paper's law on "
+                 "examples/paper-original.yaml)", numpy_ns / ns >= 2)
+    else:
+        r.target(name, "not measured: " + ("the numpy comparison" if not numpy_ns else "bench_batch") + " did not run",
+                 None)
     if data["mpi"]:
         w1, w2 = med(data["mpi_2000_ranks_1"], "wall_s"), med(data["mpi_2000_ranks_2"], "wall_s")
         r.target("MPI: 2 ranks >= 1.8x one rank on 2 cores, 2000 draws", f"{w1 / w2:.2f}x ({w1:.1f} s vs {w2:.1f} s wall)",
@@ -149,8 +169,11 @@ def verify_section(data, numpy_ns=None, own_table=True):
           "Per core the campaign runs below the closed-loop benchmark's rate: each control step also draws 12 normal "
           "numbers of sensor noise (Philox + Box-Muller), and each draw builds its controller and scenario.")
     r.add()
-    r.add("Not built: the batched engine (several draws per SIMD lane with the runtime law instantiated on a SIMD "
-          "type); the figures above are the scalar engine's.")
+    r.add("`rotorforge verify` flies its draws on the batched engine (design/sim/batch_simulator.hpp): the plants "
+          "of 4 draws integrated together in one SIMD RK4 step (`std::experimental::simd`, the plant's equations "
+          "one template for both engines), the unchanged runtime law run per lane; each draw's numbers are the "
+          "scalar engine's to the last bit (tests/verify/batch_engine_test.cpp), so `--draw K` replays a row "
+          "exactly.")
     r.add()
     return r
 
@@ -174,13 +197,15 @@ def main():
     if sys.argv[1] == "--verify-section":
         # bench/verify_campaign.sh alone: refresh that section only.
         out_dir, results_path = sys.argv[2:4]
-        replace_verify_section(results_path, verify_section(load_json(os.path.join(out_dir, "verify_campaign.json"))))
+        replace_verify_section(results_path, verify_section(load_json(os.path.join(out_dir, "verify_campaign.json")),
+                                                            medians(load_json(os.path.join(out_dir, "bench_batch.json")))))
         return
     out_dir, build_dir, results_path = sys.argv[1:4]
     g = lambda name: load_json(os.path.join(out_dir, name))
     ctrl = medians(g("bench_controller.json"))
     plant = medians(g("bench_plant.json"))
     sim = medians(g("bench_simulation.json"))
+    batch = medians(g("bench_batch.json"))
     tune = medians(g("bench_tuning.json"))
     lmi = medians(g("bench_lmi.json"))
     plain, numpy_b, cvx, case = g("plain_python.json"), g("numpy_batch.json"), g("cvxopt_lmi.json"), g("paper_case.json")
@@ -230,6 +255,11 @@ def main():
     cl = sim.get("closed_loop/paper-I")
     cl_rate = cl.get("steps_per_second") if cl else None
     cl_ns_step = 1e9 / cl_rate if cl_rate else None
+    # The Python ports fly the paper's law with ideal actuators (examples/paper-original.yaml,
+    # bench/export_bench_inputs.cpp): they are compared with rotorforge flying that case.
+    po = batch_rates(batch, "paper-original")
+    po_scalar_ns = 1e9 / po[1] if po else None
+    po_batch_ns = 1e9 / po[0] if po else None
 
     # Targets.
     if gen_d:
@@ -251,16 +281,16 @@ def main():
                  f"{cl_rate / 1e6:.2f} million/s ({cl_ns_step:.0f} ns per step)", cl_rate >= 3e6)
     else:
         r.target(">= 3 million controller+RK4 steps per second on one core", "not measured: bench_simulation missing", None)
-    if cl_rate and plain:
-        ratio = cl_rate / plain["steps_per_second"]
-        r.target(">= 40x the plain Python loop", f"{ratio:.1f}x ({cl_ns_step:.0f} ns vs "
+    if po_scalar_ns and plain:
+        ratio = plain["seconds_per_step"] * 1e9 / po_scalar_ns
+        r.target(">= 40x the plain Python loop (paper-original, scalar engine)", f"{ratio:.1f}x ({po_scalar_ns:.0f} ns vs "
                  f"{plain['seconds_per_step'] * 1e9:.0f} ns per step)", ratio >= 40)
     else:
         r.target(">= 40x the plain Python loop", "not measured: the Python comparison did not run", None)
-    if cl_rate and numpy_b:
+    if po_scalar_ns and numpy_b:
         nps = numpy_b["seconds_per_vehicle_step"] * 1e9
-        r.target("faster per vehicle-step than the batched numpy loop",
-                 f"{cl_ns_step:.0f} ns vs {nps:.0f} ns per vehicle-step ({nps / cl_ns_step:.2f}x)", cl_ns_step < nps)
+        r.target("scalar engine faster per vehicle-step than the batched numpy loop (paper-original)",
+                 f"{po_scalar_ns:.0f} ns vs {nps:.0f} ns per vehicle-step ({nps / po_scalar_ns:.2f}x)", po_scalar_ns < nps)
     else:
         r.target("faster per vehicle-step than the batched numpy loop", "not measured: the numpy comparison did not run", None)
     for label, cname, pname in (("2-state take-off", "takeoff", "lmi51_min_gain/takeoff"),
@@ -314,7 +344,7 @@ def main():
     vsection = None
     if campaign:
         numpy_ns = numpy_b["seconds_per_vehicle_step"] * 1e9 if numpy_b else None
-        vsection = verify_section(campaign, numpy_ns, own_table=False)
+        vsection = verify_section(campaign, batch, numpy_ns, own_table=False)
         r.targets.extend(vsection.targets)
 
     r.add("## Targets")
@@ -328,7 +358,7 @@ def main():
     skip = {"name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
             "repetition_index", "threads", "aggregate_name", "aggregate_unit", "iterations", "real_time",
             "cpu_time", "time_unit", "cpu_ns", "real_ns"}
-    for group in (ctrl, plant, sim, tune, lmi):
+    for group in (ctrl, plant, sim, batch, tune, lmi):
         for name, b in sorted(group.items(), key=lambda kv: natural_key(kv[0])):
             counters = ", ".join(
                 f"{k}={v:.4g}" for k, v in b.items() if k not in skip and isinstance(v, (int, float)))
@@ -370,14 +400,21 @@ def main():
                   f"{numpy_b['nominal_draw_vs_plain_python_max_abs_state_difference']:.2e} of the plain loop's "
                   f"state; {numpy_b['finite_draws']} of {numpy_b['batch']} draws stayed finite.")
         r.add()
-        rows = [["rotorforge (C++, run_scenario)", f"{cl_ns_step:.0f} ns" if cl_ns_step else "-", "1"]]
+        ref_ns = po_scalar_ns
+        rows = [["rotorforge scalar engine (run_scenario)", f"{po_scalar_ns:.0f} ns" if po_scalar_ns else "-", "1"]]
+        if po_batch_ns:
+            rows.append(["rotorforge batched engine (run_scenario_batch, per vehicle-step)", f"{po_batch_ns:.0f} ns",
+                         f"{po_batch_ns / ref_ns:.2f}"])
         rows.append(["plain Python loop", f"{plain['seconds_per_step'] * 1e9:.0f} ns",
-                     f"{plain['seconds_per_step'] * 1e9 / cl_ns_step:.1f}" if cl_ns_step else "-"])
+                     f"{plain['seconds_per_step'] * 1e9 / ref_ns:.1f}" if ref_ns else "-"])
         if numpy_b:
             nps = numpy_b["seconds_per_vehicle_step"] * 1e9
             rows.append([f"numpy, batch of {numpy_b['batch']} draws (per vehicle-step)", f"{nps:.0f} ns",
-                         f"{nps / cl_ns_step:.2f}" if cl_ns_step else "-"])
-        r.table(["implementation", "CPU time per controller+RK4 step", "x rotorforge"], rows)
+                         f"{nps / ref_ns:.2f}" if ref_ns else "-"])
+        r.add("All rows fly paper-I on examples/paper-original.yaml (the paper's law, ideal actuators), the case the "
+              "Python ports cover; the C++ rows are bench_batch's `closed_loop_*/paper-original`.")
+        r.add()
+        r.table(["implementation", "CPU time per controller+RK4 step", "x rotorforge scalar"], rows)
         r.add(f"The plain loop is timed on {plain['timing_duration_s']:g} s runs (its 20 s run is the "
               f"faithfulness check); the numpy batch on {numpy_b['duration_s'] if numpy_b else '-'} s runs.")
         r.add()

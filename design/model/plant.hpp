@@ -7,6 +7,7 @@
 
 #include <array>
 
+#include "design/model/plant_equations.hpp"
 #include "runtime/mixer.hpp"
 #include "runtime/types.hpp"
 #include "runtime/vehicle.hpp"
@@ -14,11 +15,6 @@
 namespace rotorforge::model {
 
 using State = std::array<double, kStateSize>;
-
-// kDesign: eq. (9) corrected; kRigidBody: (2b) and (4) exactly; kVerticalTakeoff: the
-// take-off model (58) of Section V.B, z'' = U4 - g - (d_z/m) z' with every other state frozen
-// (roll and pitch held at zero, C_x1 = C_x3 = 1, ERRATA item 12's corrected A).
-enum class PlantModel { kDesign, kRigidBody, kVerticalTakeoff };
 
 const char* to_string(PlantModel m) noexcept;
 
@@ -34,11 +30,8 @@ struct PlantInput {
 // A PlantInput turned into what (9) reads: U1..U4 on this plant (fault included), the
 // gyroscopic rotor speed varpi and the disturbances. It is constant over an integration step,
 // so RK4 resolves it once rather than at each of its four stages.
-struct ResolvedInput {
-  double u[4];
-  double varpi;
-  double acceleration_disturbance[6];
-};
+// The equations (plant_equations.hpp) take it as it is.
+using ResolvedInput = PlantForcing<double>;
 
 class Plant {
  public:
@@ -53,14 +46,12 @@ class Plant {
   void inputs_from_rotors(const double (&w)[4], double (&u)[4]) const noexcept { mixer_.to_inputs(w, u); }
 
   const VehicleParams<double>& params() const noexcept { return params_; }
+  const PlantCoefficients<double>& coefficients() const noexcept { return coeff_; }
   PlantModel model() const noexcept { return model_; }
 
  private:
-  void design_derivative(const State& x, const double (&u)[4], double varpi, State& dx) const noexcept;
-  void rigid_body_derivative(const State& x, const double (&u)[4], double varpi, State& dx) const noexcept;
-
   VehicleParams<double> params_;
-  ModelCoefficients<double> coeff_;
+  PlantCoefficients<double> coeff_;
   Mixer<double> mixer_;
   PlantModel model_;
 };

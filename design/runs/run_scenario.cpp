@@ -44,6 +44,21 @@ sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptio
   return o;
 }
 
+sim::SimulationOptions simulation_options(const spec::Spec& spec, const sim::Scenario& scenario, const RunOptions& opt) {
+  sim::SimulationOptions so = simulation_options(spec, opt);
+  if (scenario.plant) so.plant = *scenario.plant;
+  return so;
+}
+
+ControllerConfig<double> controller_config(const spec::Spec& spec, const ControllerGains<double>& gains,
+                                           const sim::Scenario& scenario, const RunOptions& opt) {
+  const AttitudeLaw law =
+      opt.controller == ControllerKind::kBsmc ? AttitudeLaw::kSlidingMode : AttitudeLaw::kBackstepping;
+  ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
+  cfg.gains = gains;
+  return cfg;
+}
+
 sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& scenario,
                                    const RunOptions& opt) {
   return run_scenario(spec, spec.controller.gains, scenario, opt);
@@ -51,18 +66,14 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& 
 
 sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains<double>& gains,
                                    const sim::Scenario& scenario, const RunOptions& opt) {
-  sim::SimulationOptions so = simulation_options(spec, opt);
-  if (scenario.plant) so.plant = *scenario.plant;
+  const sim::SimulationOptions so = simulation_options(spec, scenario, opt);
   if (opt.controller == ControllerKind::kOpenLoop) {
     if (!opt.inputs || opt.inputs->empty())
       throw InputError("", 0, "--inputs", "the openloop controller needs --inputs U.csv");
     sim::InputReplay replay(*opt.inputs, spec.vehicle, so.control_period);
     return sim::simulate(scenario, spec.vehicle, replay, so);
   }
-  const AttitudeLaw law =
-      opt.controller == ControllerKind::kBsmc ? AttitudeLaw::kSlidingMode : AttitudeLaw::kBackstepping;
-  ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
-  cfg.gains = gains;
+  const ControllerConfig<double> cfg = controller_config(spec, gains, scenario, opt);
   if (opt.observer) {
     ObservedController ctrl(cfg, *opt.observer, scenario.fault_compensation);
     if (!ctrl.configured())

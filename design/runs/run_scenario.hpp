@@ -35,6 +35,11 @@ struct RunOptions {
 };
 
 sim::SimulationOptions simulation_options(const spec::Spec& spec, const RunOptions& opt);
+// The same for one scenario: its own plant model when it names one.
+sim::SimulationOptions simulation_options(const spec::Spec& spec, const sim::Scenario& scenario, const RunOptions& opt);
+// The runtime controller's configuration for a scenario (kBsmc or kBackstepping) with gains.
+ControllerConfig<double> controller_config(const spec::Spec& spec, const ControllerGains<double>& gains,
+                                           const sim::Scenario& scenario, const RunOptions& opt);
 
 // Runs the scenario. The controller is configured from spec.controller (its gains).
 sim::SimulationResult run_scenario(const spec::Spec& spec, const sim::Scenario& scenario,

@@ -6,17 +6,8 @@
 namespace rotorforge::sim {
 
 void rk4_step(const model::Plant& plant, const model::PlantInput& in, double h, model::State& x) noexcept {
-  model::State k1, k2, k3, k4, tmp;
-  const model::ResolvedInput r = plant.resolve(in);  // held over the step
-  plant.derivative(x, r, k1);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + 0.5 * h * k1[i];
-  plant.derivative(tmp, r, k2);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + 0.5 * h * k2[i];
-  plant.derivative(tmp, r, k3);
-  for (int i = 0; i < kStateSize; ++i) tmp[i] = x[i] + h * k3[i];
-  plant.derivative(tmp, r, k4);
-  const double h6 = h / 6.0;
-  for (int i = 0; i < kStateSize; ++i) x[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  // The input is resolved once: it is held over the step.
+  model::plant_rk4_step(plant.model(), plant.coefficients(), plant.resolve(in), h, x);
 }
 
 std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound) {

@@ -17,41 +17,16 @@
 #include <type_traits>
 #include <utility>
 
-#include "design/model/motor_lag.hpp"
 #include "design/model/plant.hpp"
+#include "design/sim/flight_lane.hpp"
 #include "design/sim/metrics.hpp"
 #include "design/sim/scenario.hpp"
+#include "design/sim/simulation_options.hpp"
 #include "design/sim/sensor_noise.hpp"
 #include "design/sim/wind.hpp"
 #include "design/sim/trace.hpp"
 
 namespace rotorforge::sim {
-
-struct SimulationOptions {
-  double step = 1e-3;            // RK4 step [s]
-  double control_period = 1e-3;  // controller sample period [s], a multiple of step
-  model::PlantModel plant = model::PlantModel::kDesign;
-  std::array<double, 2> window = {5.0, 20.0};
-  double divergence_bound = 50.0;  // position error [m] beyond which the run diverged
-  double trace_period = 0.01;      // [s]; 0 records no trace
-  std::string controller_name;
-  // true: the plant receives the squared rotor speeds that the command's U asks for through
-  // the nominal mixer, negative ones included (the paper's model (9) has no rotor limits);
-  // false: the command's clipped rotor_speed_squared, as a real vehicle would.
-  bool ideal_actuators = true;
-  // The rotors' physical range [rad/s] when the actuators are not ideal: whatever a
-  // controller commands, a rotor turns within it (max infinity: no upper limit).
-  double max_rotor_speed = std::numeric_limits<double>::infinity();
-  double min_rotor_speed = 0.0;
-  double transient = 2.0;  // [s]: saturation after this counts in saturation_fraction_after_transient
-  // The rotors' first-order lag T_m [s] (design/model/motor_lag.hpp), with clipped actuators
-  // only; 0: the rotors turn at once at what they are given. The rotors start at the first
-  // command's speeds (a vehicle that was already flying).
-  double motor_time_constant = 0.0;
-  // When set (and trace_period > 0), the trace is streamed to this file as it is recorded
-  // (Trace::stream_to) instead of held in memory.
-  std::string trace_file;
-};
 
 struct SimulationResult {
   Metrics metrics;
@@ -61,146 +36,49 @@ struct SimulationResult {
 // One RK4 step of the plant with the input held (the ZOH of the simulator).
 void rk4_step(const model::Plant& plant, const model::PlantInput& in, double h, model::State& x) noexcept;
 
-// Returns a non-empty reason when x is no longer a flight: a non-finite state, a position
-// error beyond the bound, or roll/pitch at the singular +-pi/2 of (2b) and (42).
-std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound);
-
-namespace detail {
-template <class C, class = void>
-struct has_fault_estimate : std::false_type {};
-template <class C>
-struct has_fault_estimate<C, std::void_t<decltype(std::declval<const C&>().fault_estimate())>>
-    : std::true_type {};
-// Controllers that say which yaw their attitude law tracks (the yaw governor's target).
-template <class C, class = void>
-struct has_yaw_target : std::false_type {};
-template <class C>
-struct has_yaw_target<C, std::void_t<decltype(std::declval<const C&>().yaw_target())>> : std::true_type {};
-}  // namespace detail
-
 template <class Ctrl>
 SimulationResult simulate(const Scenario& sc, const VehicleParams<double>& nominal, Ctrl& ctrl,
                           const SimulationOptions& opt) {
-  constexpr bool kFault = detail::has_fault_estimate<Ctrl>::value;
-  const model::Plant plant(sc.plant_params(nominal), opt.plant);
-  BandLimitedNoise noise(sc.noise);
-  const bool windy = sc.wind.enabled(), noisy_sensors = sc.sensor_noise.enabled();
-  WindField wind(sc.wind, plant.params());
-  SensorNoise sensors(sc.sensor_noise);
-  MetricsAccumulator acc(opt.window, sc.fault.step_times());
-  acc.set_transient(opt.transient);
-  const double w_max = std::isinf(opt.max_rotor_speed) ? opt.max_rotor_speed : opt.max_rotor_speed * opt.max_rotor_speed;
-  const double w_min = opt.min_rotor_speed * opt.min_rotor_speed;
-
-  const long steps = std::lround(sc.duration / opt.step);
-  const long per_control = std::max(1L, std::lround(opt.control_period / opt.step));
+  FlightLane<Ctrl> lane(sc, nominal, ctrl, opt);
+  constexpr bool kFault = FlightLane<Ctrl>::kFault;
+  const long steps = lane.steps();
   const long per_trace = opt.trace_period > 0 ? std::max(1L, std::lround(opt.trace_period / opt.step)) : 0;
 
   SimulationResult res{Metrics{}, Trace(kFault ? std::vector<std::string>{"f", "f_hat"}
                                                : std::vector<std::string>{})};
   if (per_trace && !opt.trace_file.empty()) res.trace.stream_to(opt.trace_file);
   else if (per_trace) res.trace.reserve(static_cast<std::size_t>(steps / per_trace + 2));
-  res.metrics.scenario = sc.name;
-  res.metrics.controller = opt.controller_name;
-  res.metrics.plant = model::to_string(opt.plant);
 
-  model::State x = sc.initial_state;
-  model::PlantInput in;
-  Command<double> cmd{};
-  Reference<double> ref{};
   double row[40];
-  double requested[4] = {0, 0, 0, 0};
-  const double control_dt = per_control * opt.step;
-  const Mixer<double> nominal_mixer(nominal, std::numeric_limits<double>::infinity());
-  model::MotorLag lag(opt.ideal_actuators ? 0.0 : opt.motor_time_constant, opt.step);
-  model::PlantInput lagged;  // what the rotors give over this step (the command, lagged)
-  double turning[4] = {0, 0, 0, 0};  // Omega_i^2 the rotors turn at, for the trace
-
+  model::State& x = lane.state();
   for (long k = 0;; ++k) {
-    const double t = k * opt.step;
-    const double f = sc.fault.value(t);
-    if (k % per_control == 0) {
-      ref = evaluate(sc.reference, t);
-      double xa[kStateSize];
-      for (int i = 0; i < kStateSize; ++i) xa[i] = x[i];
-      if (noisy_sensors) sensors.corrupt(xa);
-      cmd = ctrl.update(xa, ref);
-      // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout).
-      double unused[4];
-      nominal_mixer.to_rotor_speeds_squared(cmd.u, requested, unused);
-      if (opt.ideal_actuators) {
-        for (int i = 0; i < 4; ++i) in.rotor_speed_squared[i] = requested[i];
-      } else {
-        for (int i = 0; i < 4; ++i) {
-          in.rotor_speed_squared[i] = std::min(w_max, std::max(w_min, cmd.rotor_speed_squared[i]));
-          if (!(in.rotor_speed_squared[i] == in.rotor_speed_squared[i])) in.rotor_speed_squared[i] = w_min;
-        }
-      }
-      if (k == 0) lag.reset(in.rotor_speed_squared);
-      if constexpr (detail::has_yaw_target<Ctrl>::value) acc.on_control_step(t, control_dt, x, ref, cmd, ctrl.yaw_target());
-      else acc.on_control_step(t, control_dt, x, ref, cmd);
-      if constexpr (kFault) acc.on_fault_sample(t, f, ctrl.fault_estimate());
-    }
+    lane.control(k);
     if (per_trace && k % per_trace == 0) {
       int n = 0;
-      row[n++] = t;
+      row[n++] = lane.time();
       for (double v : x) row[n++] = v;
+      const Reference<double>& ref = lane.reference();
       row[n++] = ref.position[0];
       row[n++] = ref.position[1];
       row[n++] = ref.position[2];
       row[n++] = ref.yaw;
-      for (double u : cmd.u) row[n++] = u;
-      for (double w : requested) row[n++] = w;
-      if (lag.active()) {
-        for (int i = 0; i < 4; ++i) turning[i] = lag.speed()[i] * lag.speed()[i];
-      } else {
-        for (int i = 0; i < 4; ++i) turning[i] = in.rotor_speed_squared[i];
-      }
+      for (double u : lane.command().u) row[n++] = u;
+      for (double w : lane.requested()) row[n++] = w;
+      double turning[4];
+      lane.turning(turning);
       for (double w : turning) row[n++] = w;
       if constexpr (kFault) {
-        row[n++] = f;
-        row[n++] = ctrl.fault_estimate();
+        row[n++] = lane.fault();
+        row[n++] = lane.fault_estimate();
       }
       res.trace.append(row);
     }
     if (k >= steps) break;
-    noise.sample(t, in.acceleration_disturbance);
-    if (windy) wind.add_acceleration(t, in.acceleration_disturbance);
-    in.thrust_fault = f;
-    if (lag.active()) {
-      lagged = in;
-      lag.step(in.rotor_speed_squared, lagged.rotor_speed_squared);
-      rk4_step(plant, lagged, opt.step, x);
-    } else {
-      rk4_step(plant, in, opt.step, x);
-    }
-    // Divergence is detected at the step it happens, with the time and the state. A law whose
-    // command the controller had to reject as absurd (kStatusCommandRejected) is no flight
-    // either, although the safe command it returned instead keeps the vehicle up.
-    std::string why = divergence_reason(x, ref, opt.divergence_bound);
-    if (why.empty() && (cmd.status & kStatusCommandRejected) != 0u)
-      why = "the controller rejected its own command as absurd (kStatusCommandRejected)";
-    if (!why.empty()) {
-      Divergence& d = res.metrics.divergence;
-      d.diverged = true;
-      d.time = t + opt.step;
-      d.reason = std::move(why);
-      d.state = x;
-      break;
-    }
+    rk4_step(lane.plant(), lane.plant_input(), opt.step, x);
+    if (lane.diverged_after_step()) break;
   }
-  acc.finish(res.metrics, x, ref);
+  res.metrics = lane.finish();
   res.trace.close_stream();
-  if (res.metrics.window_steps == 0) {
-    char why[200];
-    if (res.metrics.divergence.diverged)
-      std::snprintf(why, sizeof why, "the run diverged at t = %.4g s, before the window [%.4g, %.4g] s",
-                    res.metrics.divergence.time, opt.window[0], opt.window[1]);
-    else
-      std::snprintf(why, sizeof why, "the window [%.4g, %.4g] s lies outside the run (0 to %.4g s)", opt.window[0],
-                    opt.window[1], sc.duration);
-    res.metrics.not_measured = why;
-  }
   return res;
 }
 

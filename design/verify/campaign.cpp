@@ -5,6 +5,7 @@
 #include <limits>
 #include <mutex>
 
+#include "design/runs/run_batch.hpp"
 #include "design/tuning/thread_pool.hpp"
 
 namespace rotorforge::verify {
@@ -109,6 +110,49 @@ unsigned judge(const ScenarioOutcome& o, const spec::VerificationSettings& v) no
   return f;
 }
 
+namespace {
+
+// How draw `draw` flies scenario i of the campaign: its perturbed scenario and options.
+sim::Scenario draw_scenario(const CampaignSetup& setup, const DrawParameters& p, std::uint64_t draw, std::size_t i,
+                            runs::RunOptions& ro) {
+  const spec::Spec& s = *setup.spec;
+  const sim::Scenario& base = runs::scenario_by_name(s, s.verification.scenarios[i]);
+  sim::Scenario sc = perturbed_scenario(base, p, s.verification, setup.seed, draw, i);
+  ro.controller = runs::ControllerKind::kBsmc;
+  ro.plant = setup.plant;
+  ro.record_trace = false;
+  ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? setup.observer : nullptr;
+  // The draw's lag replaces the plant's own; the loader made it the plant's own when the
+  // campaign draws none, so a value of 0 here means rotors without lag.
+  ro.motor_time_constant = p.motor_time_constant;
+  return sc;
+}
+
+// Draws [first, first + count), count <= sim::kBatchLanes, flown together on the batched
+// engine, one draw per lane; the same numbers as run_draw gives each of them.
+void run_batch_of_draws(const CampaignSetup& setup, long first, long count, DrawResult* out) {
+  const spec::VerificationSettings& v = setup.spec->verification;
+  for (long l = 0; l < count; ++l) {
+    out[l].index = first + l;
+    out[l].parameters = sample_parameters(v, setup.seed, static_cast<std::uint64_t>(first + l));
+  }
+  for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
+    std::vector<sim::Scenario> scenarios;
+    std::vector<runs::RunOptions> options(static_cast<std::size_t>(count));
+    for (long l = 0; l < count; ++l)
+      scenarios.push_back(draw_scenario(setup, out[l].parameters, static_cast<std::uint64_t>(first + l), i,
+                                        options[static_cast<std::size_t>(l)]));
+    const std::vector<sim::Metrics> metrics = runs::run_scenario_batch(*setup.spec, scenarios, options);
+    for (long l = 0; l < count; ++l) {
+      const ScenarioOutcome o = outcome_of(metrics[static_cast<std::size_t>(l)]);
+      out[l].failures |= judge(o, v);
+      out[l].scenarios.push_back(o);
+    }
+  }
+}
+
+}  // namespace
+
 DrawResult run_draw(const CampaignSetup& setup, long index, std::vector<sim::SimulationResult>* traces) {
   const spec::Spec& s = *setup.spec;
   const spec::VerificationSettings& v = s.verification;
@@ -117,16 +161,9 @@ DrawResult run_draw(const CampaignSetup& setup, long index, std::vector<sim::Sim
   const auto draw = static_cast<std::uint64_t>(index);
   r.parameters = sample_parameters(v, setup.seed, draw);
   for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
-    const sim::Scenario& base = runs::scenario_by_name(s, v.scenarios[i]);
-    const sim::Scenario sc = perturbed_scenario(base, r.parameters, v, setup.seed, draw, i);
     runs::RunOptions ro;
-    ro.controller = runs::ControllerKind::kBsmc;
-    ro.plant = setup.plant;
+    const sim::Scenario sc = draw_scenario(setup, r.parameters, draw, i, ro);
     ro.record_trace = traces != nullptr;
-    ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? setup.observer : nullptr;
-    // The draw's lag replaces the plant's own; the loader made it the plant's own when the
-    // campaign draws none, so a value of 0 here means rotors without lag.
-    ro.motor_time_constant = r.parameters.motor_time_constant;
     sim::SimulationResult res = runs::run_scenario(s, sc, ro);
     const ScenarioOutcome o = outcome_of(res.metrics);
     r.failures |= judge(o, v);
@@ -139,14 +176,18 @@ DrawResult run_draw(const CampaignSetup& setup, long index, std::vector<sim::Sim
 std::vector<DrawResult> run_draws(const CampaignSetup& setup, long first, long count, int threads,
                                   const DrawProgress& progress) {
   std::vector<DrawResult> out(static_cast<std::size_t>(std::max(0L, count)));
+  // The threads share out batches of lanes; a draw's numbers do not depend on its batch.
+  constexpr long kLanes = sim::kBatchLanes;
+  const long batches = (static_cast<long>(out.size()) + kLanes - 1) / kLanes;
   tuning::ThreadPool pool(threads);
   std::mutex m;
   long done = 0;
-  pool.run(out.size(), [&](std::size_t i) {
-    out[i] = run_draw(setup, first + static_cast<long>(i));
+  pool.run(static_cast<std::size_t>(batches), [&](std::size_t b) {
+    const long lo = static_cast<long>(b) * kLanes, n = std::min(kLanes, count - lo);
+    run_batch_of_draws(setup, first + lo, n, out.data() + lo);
     if (progress) {
       std::lock_guard<std::mutex> lock(m);
-      progress(++done, count);
+      for (long l = 0; l < n; ++l) progress(++done, count);
     }
   });
   return out;

@@ -66,14 +66,16 @@ struct CampaignSetup {
 ScenarioOutcome outcome_of(const sim::Metrics& m) noexcept;
 unsigned judge(const ScenarioOutcome& o, const spec::VerificationSettings& v) noexcept;
 
-// Flies draw `index`. With traces (for --draw K), `results` gets each scenario's full run.
+// Flies draw `index` alone on the scalar engine. With traces (for --draw K), `traces` gets
+// each scenario's full run.
 DrawResult run_draw(const CampaignSetup& setup, long index, std::vector<sim::SimulationResult>* traces = nullptr);
 
 // Called after each finished draw with (done, total); from worker threads, one at a time.
 using DrawProgress = std::function<void(long done, long total)>;
 
-// Flies draws [first, first + count) on `threads` threads (0: one per core); the result
-// holds them in index order.
+// Flies draws [first, first + count) on `threads` threads (0: one per core), each thread
+// flying batches of sim::kBatchLanes draws on the batched engine (runs::run_scenario_batch);
+// the result holds them in index order, each with the numbers run_draw gives it.
 std::vector<DrawResult> run_draws(const CampaignSetup& setup, long first, long count, int threads,
                                   const DrawProgress& progress = {});
 

@@ -1,6 +1,6 @@
 # Campaigns: counter streams, statistics, the verification block, draws that replay, and the
 # `rotorforge verify` command (also under mpirun when MPI is built in).
-add_executable(verify_tests counter_rng_test.cpp statistics_test.cpp campaign_test.cpp campaign_motor_lag_test.cpp
+add_executable(verify_tests counter_rng_test.cpp statistics_test.cpp campaign_test.cpp campaign_motor_lag_test.cpp batch_engine_test.cpp
                             verify_cli_test.cpp)
 target_link_libraries(verify_tests PRIVATE rotorforge_verify rotorforge_cli nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(verify_tests PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/cli)

@@ -1,0 +1,32 @@
+// The batch's width and its lane-contiguous arrays (one row per quantity, one column per
+// lane), shared by the batched plant and its SIMD groups.
+#pragma once
+
+#include "runtime/types.hpp"
+
+namespace rotorforge::sim {
+
+// Lanes per batch: one AVX2 register, or two SSE2 registers of the default x86-64 target.
+// Groups of native_simd<double> measured 1.8x faster per lane than fixed_size_simd<double, 4>,
+// whose code GCC 12 spills, so a batch is flown as groups of the native width.
+inline constexpr int kBatchLanes = 4;
+
+struct BatchCoefficients {
+  double a[12][kBatchLanes];
+  double gravity[kBatchLanes];
+  double inertia[3][kBatchLanes];
+  double rotor_inertia[kBatchLanes];
+  double rotational_drag[3][kBatchLanes];
+  double translational_drag[3][kBatchLanes];
+  double mass[kBatchLanes];
+};
+
+// What one step of a batch holds: the states, and the inputs resolved per lane.
+struct BatchStep {
+  double x[kStateSize][kBatchLanes];
+  double u[4][kBatchLanes];
+  double varpi[kBatchLanes];
+  double d[6][kBatchLanes];
+};
+
+}  // namespace rotorforge::sim

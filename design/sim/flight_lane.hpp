@@ -1,0 +1,187 @@
+// One vehicle's run in the closed loop, step by step, without the plant's integration: the
+// controller at its sample period (sensing, command, what the rotors are given), the plant's
+// input over each step (noise, wind, fault, the rotors' lag) and the divergence check. The
+// scalar engine (simulator.hpp) integrates one lane with rk4_step; the batched engine
+// (batch_simulator.hpp) integrates many lanes at once, one per SIMD lane. Both run this
+// same code for everything else, so a lane's flight is the scalar flight.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+
+#include "design/model/motor_lag.hpp"
+#include "design/model/plant.hpp"
+#include "design/sim/metrics.hpp"
+#include "design/sim/noise.hpp"
+#include "design/sim/scenario.hpp"
+#include "design/sim/sensor_noise.hpp"
+#include "design/sim/simulation_options.hpp"
+#include "design/sim/wind.hpp"
+
+namespace rotorforge::sim {
+
+// Returns a non-empty reason when x is no longer a flight: a non-finite state, a position
+// error beyond the bound, or roll/pitch at the singular +-pi/2 of (2b) and (42).
+std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound);
+
+namespace detail {
+template <class C, class = void>
+struct has_fault_estimate : std::false_type {};
+template <class C>
+struct has_fault_estimate<C, std::void_t<decltype(std::declval<const C&>().fault_estimate())>>
+    : std::true_type {};
+// Controllers that say which yaw their attitude law tracks (the yaw governor's target).
+template <class C, class = void>
+struct has_yaw_target : std::false_type {};
+template <class C>
+struct has_yaw_target<C, std::void_t<decltype(std::declval<const C&>().yaw_target())>> : std::true_type {};
+}  // namespace detail
+
+template <class Ctrl>
+class FlightLane {
+ public:
+  static constexpr bool kFault = detail::has_fault_estimate<Ctrl>::value;
+
+  FlightLane(const Scenario& sc, const VehicleParams<double>& nominal, Ctrl& ctrl, const SimulationOptions& opt)
+      : sc_(&sc),
+        ctrl_(&ctrl),
+        opt_(&opt),
+        plant_(sc.plant_params(nominal), opt.plant),
+        noise_(sc.noise),
+        windy_(sc.wind.enabled()),
+        noisy_sensors_(sc.sensor_noise.enabled()),
+        wind_(sc.wind, plant_.params()),
+        sensors_(sc.sensor_noise),
+        acc_(opt.window, sc.fault.step_times()),
+        w_max_(std::isinf(opt.max_rotor_speed) ? opt.max_rotor_speed : opt.max_rotor_speed * opt.max_rotor_speed),
+        w_min_(opt.min_rotor_speed * opt.min_rotor_speed),
+        steps_(std::lround(sc.duration / opt.step)),
+        per_control_(std::max(1L, std::lround(opt.control_period / opt.step))),
+        nominal_mixer_(nominal, std::numeric_limits<double>::infinity()),
+        lag_(opt.ideal_actuators ? 0.0 : opt.motor_time_constant, opt.step),
+        x_(sc.initial_state) {
+    acc_.set_transient(opt.transient);
+    metrics_.scenario = sc.name;
+    metrics_.controller = opt.controller_name;
+    metrics_.plant = model::to_string(opt.plant);
+  }
+
+  long steps() const noexcept { return steps_; }
+
+  // Step k begins at t = k h: the controller's update when one is due.
+  void control(long k) {
+    t_ = k * opt_->step;
+    f_ = sc_->fault.value(t_);
+    if (k % per_control_ != 0) return;
+    ref_ = evaluate(sc_->reference, t_);
+    double xa[kStateSize];
+    for (int i = 0; i < kStateSize; ++i) xa[i] = x_[i];
+    if (noisy_sensors_) sensors_.corrupt(xa);
+    cmd_ = ctrl_->update(xa, ref_);
+    // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout).
+    double unused[4];
+    nominal_mixer_.to_rotor_speeds_squared(cmd_.u, requested_, unused);
+    if (opt_->ideal_actuators) {
+      for (int i = 0; i < 4; ++i) in_.rotor_speed_squared[i] = requested_[i];
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        in_.rotor_speed_squared[i] = std::min(w_max_, std::max(w_min_, cmd_.rotor_speed_squared[i]));
+        if (!(in_.rotor_speed_squared[i] == in_.rotor_speed_squared[i])) in_.rotor_speed_squared[i] = w_min_;
+      }
+    }
+    if (k == 0) lag_.reset(in_.rotor_speed_squared);
+    const double control_dt = per_control_ * opt_->step;
+    if constexpr (detail::has_yaw_target<Ctrl>::value) acc_.on_control_step(t_, control_dt, x_, ref_, cmd_, ctrl_->yaw_target());
+    else acc_.on_control_step(t_, control_dt, x_, ref_, cmd_);
+    if constexpr (kFault) acc_.on_fault_sample(t_, f_, ctrl_->fault_estimate());
+  }
+
+  // What acts on the plant over step k (after control(k), for k < steps()): the held
+  // command, noise, wind and fault, and what the lagging rotors give.
+  const model::PlantInput& plant_input() {
+    noise_.sample(t_, in_.acceleration_disturbance);
+    if (windy_) wind_.add_acceleration(t_, in_.acceleration_disturbance);
+    in_.thrust_fault = f_;
+    if (!lag_.active()) return in_;
+    lagged_ = in_;
+    lag_.step(in_.rotor_speed_squared, lagged_.rotor_speed_squared);
+    return lagged_;
+  }
+
+  // After the plant moved the state over the step: true when the run diverged (recorded).
+  // Divergence is detected at the step it happens, with the time and the state. A law whose
+  // command the controller had to reject as absurd (kStatusCommandRejected) is no flight
+  // either, although the safe command it returned instead keeps the vehicle up.
+  bool diverged_after_step() {
+    std::string why = divergence_reason(x_, ref_, opt_->divergence_bound);
+    if (why.empty() && (cmd_.status & kStatusCommandRejected) != 0u)
+      why = "the controller rejected its own command as absurd (kStatusCommandRejected)";
+    if (why.empty()) return false;
+    Divergence& d = metrics_.divergence;
+    d.diverged = true;
+    d.time = t_ + opt_->step;
+    d.reason = std::move(why);
+    d.state = x_;
+    return true;
+  }
+
+  // Closes the run (after the last step or the divergence).
+  Metrics finish() {
+    acc_.finish(metrics_, x_, ref_);
+    if (metrics_.window_steps == 0) {
+      char why[200];
+      if (metrics_.divergence.diverged)
+        std::snprintf(why, sizeof why, "the run diverged at t = %.4g s, before the window [%.4g, %.4g] s",
+                      metrics_.divergence.time, opt_->window[0], opt_->window[1]);
+      else
+        std::snprintf(why, sizeof why, "the window [%.4g, %.4g] s lies outside the run (0 to %.4g s)",
+                      opt_->window[0], opt_->window[1], sc_->duration);
+      metrics_.not_measured = why;
+    }
+    return std::move(metrics_);
+  }
+
+  model::State& state() noexcept { return x_; }
+  const model::Plant& plant() const noexcept { return plant_; }
+  // For the trace: the step's time, fault, reference, command and rotors.
+  double time() const noexcept { return t_; }
+  double fault() const noexcept { return f_; }
+  double fault_estimate() const { return ctrl_->fault_estimate(); }
+  const Reference<double>& reference() const noexcept { return ref_; }
+  const Command<double>& command() const noexcept { return cmd_; }
+  using Rotors = double[4];
+  const Rotors& requested() const noexcept { return requested_; }
+  // Omega_i^2 the rotors turn at.
+  void turning(double (&w)[4]) const noexcept {
+    for (int i = 0; i < 4; ++i) w[i] = lag_.active() ? lag_.speed()[i] * lag_.speed()[i] : in_.rotor_speed_squared[i];
+  }
+
+ private:
+  const Scenario* sc_;
+  Ctrl* ctrl_;
+  const SimulationOptions* opt_;
+  model::Plant plant_;
+  BandLimitedNoise noise_;
+  bool windy_, noisy_sensors_;
+  WindField wind_;
+  SensorNoise sensors_;
+  MetricsAccumulator acc_;
+  double w_max_, w_min_;
+  long steps_, per_control_;
+  Mixer<double> nominal_mixer_;
+  model::MotorLag lag_;
+  model::State x_;
+  model::PlantInput in_, lagged_;  // lagged_: what the rotors give over this step (the command, lagged)
+  Command<double> cmd_{};
+  Reference<double> ref_{};
+  double requested_[4] = {0, 0, 0, 0};
+  double t_ = 0, f_ = 0;
+  Metrics metrics_;
+};
+
+}  // namespace rotorforge::sim
