@@ -1,10 +1,13 @@
 // The batched engine (design/sim/batch_simulator.hpp, sim::kBatchLanes draws per SIMD batch)
 // against the scalar closed loop (sim::simulate, one draw at a time), on the same draws, in
 // one program so that their ratio is measured under the same load:
+//   closed_loop_scalar/nominal, closed_loop_batch/nominal
+//       the built-in design (its law with clipped rotors) flying paper-I for 20 s on the
+//       nominal vehicle, kBatchLanes times: bench_simulation's closed_loop/paper-I, the
+//       scalar closed loop the batched engine is to beat;
 //   closed_loop_scalar/design, closed_loop_batch/design
-//       the built-in design (its law with clipped, lagging rotors) flying paper-I for 20 s as
-//       its campaign draws it: draws 0..kBatchLanes-1 of its verification block (mass,
-//       inertia, drag, motor lag, sensor noise, start), seed 1;
+//       the same flight as its campaign draws it: draws 0..kBatchLanes-1 of its verification
+//       block (mass, inertia, drag, motor lag up to 20 ms, sensor noise, start), seed 1;
 //   closed_loop_scalar/paper-original, closed_loop_batch/paper-original
 //       examples/paper-original.yaml (the paper's law, ideal actuators) flying paper-I for
 //       20 s with the plant's inertia scaled per axis as bench/compare/numpy_batch_sim.py
@@ -56,6 +59,19 @@ const Lanes& design_lanes() {
   return lanes;
 }
 
+const Lanes& nominal_lanes() {
+  static const Lanes lanes = [] {
+    Lanes l{&paper_spec(), {}, {}, 0};
+    for (int k = 0; k < sim::kBatchLanes; ++k) {
+      l.scenarios.push_back(paper_scenario("paper-I"));
+      l.options.push_back(no_trace());
+    }
+    l.steps = std::round(paper_scenario("paper-I").duration / paper_spec().simulation.step);
+    return l;
+  }();
+  return lanes;
+}
+
 const Lanes& paper_original_lanes() {
   static const spec::Spec spec = spec::load_spec(ROTORFORGE_SOURCE_DIR "/examples/paper-original.yaml");
   static const Lanes lanes = [] {
@@ -97,10 +113,14 @@ void batch(benchmark::State& state, const Lanes& l) {
   report(state, l);
 }
 
+void BM_ScalarNominal(benchmark::State& s) { scalar(s, nominal_lanes()); }
+void BM_BatchNominal(benchmark::State& s) { batch(s, nominal_lanes()); }
 void BM_ScalarDesign(benchmark::State& s) { scalar(s, design_lanes()); }
 void BM_BatchDesign(benchmark::State& s) { batch(s, design_lanes()); }
 void BM_ScalarPaperOriginal(benchmark::State& s) { scalar(s, paper_original_lanes()); }
 void BM_BatchPaperOriginal(benchmark::State& s) { batch(s, paper_original_lanes()); }
+BENCHMARK(BM_ScalarNominal)->Name("closed_loop_scalar/nominal")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BatchNominal)->Name("closed_loop_batch/nominal")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalarDesign)->Name("closed_loop_scalar/design")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BatchDesign)->Name("closed_loop_batch/design")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalarPaperOriginal)->Name("closed_loop_scalar/paper-original")->Unit(benchmark::kMillisecond);
