@@ -8,8 +8,9 @@
 #    (the benchmark programs, export_bench_inputs and the rotorforge tool);
 # 2. runs each Google Benchmark program with --benchmark_repetitions (medians are reported);
 # 3. runs the Python comparisons (Debian's python3 with numpy, scipy, cvxopt) on inputs the
-#    C++ side exports, in the same run: plain-Python closed loop, numpy Monte Carlo batch,
-#    cvxopt on LMI (51);
+#    C++ side exports, in the same run: plain-Python closed loop and numpy Monte Carlo batch
+#    (both fly examples/paper-original.yaml, the paper's law, as bench_batch's
+#    closed_loop_*/paper-original rows do), cvxopt on LMI (51);
 # 4. times `rotorforge tune` of the built-in spec with --threads 1 and 2;
 # 5. measures the float header on an emulated Cortex-M4F (bench/target_cost.sh: instructions
 #    per update() under QEMU, painted stack, code size);
