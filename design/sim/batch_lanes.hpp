@@ -7,8 +7,9 @@
 namespace rotorforge::sim {
 
 // Lanes per batch: one AVX2 register, or two SSE2 registers of the default x86-64 target.
-// Groups of native_simd<double> measured 1.8x faster per lane than fixed_size_simd<double, 4>,
-// whose code GCC 12 spills, so a batch is flown as groups of the native width.
+// With GCC 12, two groups of native_simd<double> stepped the plant 1.8x faster per lane than
+// one fixed_size_simd<double, 4> (108 against 195 ns per lane-step), so a batch is flown as
+// groups of the native width.
 inline constexpr int kBatchLanes = 4;
 
 struct BatchCoefficients {
