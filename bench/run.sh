@@ -8,8 +8,9 @@
 #    (the benchmark programs, export_bench_inputs and the rotorforge tool);
 # 2. runs each Google Benchmark program with --benchmark_repetitions (medians are reported);
 # 3. runs the Python comparisons (Debian's python3 with numpy, scipy, cvxopt) on inputs the
-#    C++ side exports, in the same run: plain-Python closed loop, numpy Monte Carlo batch,
-#    cvxopt on LMI (51);
+#    C++ side exports, in the same run: plain-Python closed loop and numpy Monte Carlo batch
+#    (both fly examples/paper-original.yaml, the paper's law, as bench_batch's
+#    closed_loop_*/paper-original rows do), cvxopt on LMI (51);
 # 4. times `rotorforge tune` of the built-in spec with --threads 1 and 2;
 # 5. measures the float header on an emulated Cortex-M4F (bench/target_cost.sh: instructions
 #    per update() under QEMU, painted stack, code size);
@@ -38,7 +39,7 @@ rm -rf "$OUT"
 mkdir -p "$OUT"
 uptime >"$OUT/load_before.txt"
 
-for b in bench_controller bench_plant bench_simulation bench_tuning bench_lmi; do
+for b in bench_controller bench_plant bench_simulation bench_batch bench_tuning bench_lmi; do
   exe="$BUILD/bench/$b"
   if [[ ! -x "$exe" ]]; then
     echo "run.sh: $b was not built (its layer is missing); its rows will say not measured" >&2
