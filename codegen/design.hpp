@@ -45,6 +45,9 @@ struct ObserverDesign {
   double sample_period = 0.0;  // update period of the discrete observer [s]
   Matrix A, B, C, E, P, Y, F, L, Gamma, GammaF;
   nlohmann::ordered_json certificate;  // object with at least "passed": bool
+  // How Gamma and the decay rate were chosen when `rotorforge design` selected them by
+  // simulated estimation cost (design/observer/observer_selection.hpp); null otherwise.
+  nlohmann::ordered_json selection;
   int state_size() const { return A.rows; }
   int input_size() const { return B.cols; }
   int output_size() const { return C.rows; }

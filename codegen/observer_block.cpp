@@ -49,12 +49,13 @@ Json observer_to_json(const ObserverDesign& o) {
   j["Gamma"] = matrix_to_json(o.Gamma);
   j["GammaF"] = matrix_to_json(o.GammaF);
   j["certificate"] = o.certificate;
+  if (!o.selection.is_null()) j["selection"] = o.selection;
   return j;
 }
 
 ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
   in.only(block, {"model", "law", "sigma", "sample_period", "A", "B", "C", "E", "P", "Y", "F", "L", "Gamma",
-                  "GammaF", "certificate"},
+                  "GammaF", "certificate", "selection"},
           path);
   ObserverDesign o;
   o.model = in.string(block, "model", path);
@@ -116,6 +117,23 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   const Json& cert = in.object(block, "certificate", path);
   in.boolean(cert, "passed", JsonFields::child(path, "certificate"));
   o.certificate = cert;
+  // Optional (designs whose Gamma was given have none): the figures of the selection.
+  if (block.contains("selection")) {
+    const std::string sp = JsonFields::child(path, "selection");
+    const Json& sel = in.object(block, "selection", path);
+    in.only(sel, {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "measurement_noise",
+                  "candidates", "certified_candidates", "seconds"},
+            sp);
+    for (const char* k : {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "seconds"})
+      if (!(in.number(sel, k, sp) >= 0.0)) in.fail(JsonFields::child(sp, k), "must be >= 0");
+    in.numbers(sel, "measurement_noise", sp, static_cast<std::size_t>(p));
+    for (const char* k : {"candidates", "certified_candidates"})
+      if (in.integer(sel, k, sp) < 0) in.fail(JsonFields::child(sp, k), "must be >= 0");
+    // What is flown is Gamma: the selection must say the same.
+    if (r == 1 && std::fabs(in.number(sel, "gamma", sp) - o.Gamma.at(0, 0)) > 1e-12 * o.Gamma.at(0, 0))
+      in.fail(JsonFields::child(sp, "gamma"), "differs from Gamma, the learning rate the observer runs");
+    o.selection = sel;
+  }
   return o;
 }
 

@@ -1,7 +1,7 @@
 set(ROTORFORGE_CLI_SOURCES common_options.cpp simulate_command.cpp spec_command.cpp compare_command.cpp
     did_you_mean_cli.cpp completion_command.cpp)
 foreach(f lmi_command.cpp lmi_heartbeat.cpp lmi_subcommand.cpp tune_subcommand.cpp generate_subcommand.cpp design_subcommand.cpp
-        design_verification.cpp design_report.cpp verify_subcommand.cpp verify_input.cpp verify_campaign.cpp campaign_report.cpp)
+        design_verification.cpp design_report.cpp observer_selection_report.cpp verify_subcommand.cpp verify_input.cpp verify_campaign.cpp campaign_report.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
     list(APPEND ROTORFORGE_CLI_SOURCES ${f})
   endif()
@@ -9,7 +9,7 @@ endforeach()
 add_library(rotorforge_cli STATIC ${ROTORFORGE_CLI_SOURCES})
 target_link_libraries(rotorforge_cli PUBLIC rotorforge_runs rotorforge_report rotorforge_verify rotorforge_common CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Layers link in when their folder has a CMakeLists.txt (target names resolve at generate time).
-foreach(layer design/lmi design/tuning codegen)
+foreach(layer design/lmi design/observer design/tuning codegen)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     get_filename_component(name ${layer} NAME)
     target_link_libraries(rotorforge_cli PUBLIC rotorforge_${name})

@@ -138,14 +138,17 @@ void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s) {
   }
 }
 
-runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law) {
-  observer::ObserverProblem p = codegen::observer_problem_of(s);
-  if (!observer_law.empty()) p.law = *observer::law_from_name(observer_law);
+void set_measurement_noise(const observer::ObserverProblem& p, runs::TakeoffObserverGains& g) {
+  for (int i = 0; i < 2 && i < p.measurement_noise.size(); ++i) g.noise_std[static_cast<std::size_t>(i)] = p.measurement_noise(i);
+  g.noise_sample_time = p.noise_sample_time;
+}
+
+runs::TakeoffObserverGains takeoff_gains(const observer::ObserverDesign& d) {
+  const observer::ObserverProblem& p = d.problem;
   if (p.A.rows() != 2 || p.B.cols() != 1 || p.C.rows() != 2 || p.E.cols() != 1)
-    throw InputError(s.file, s.observer_line, "observer",
+    throw InputError("", 0, "observer",
                      "the fault scenarios fly the take-off observer of (58)-(60): 2 states, 1 input, 2 outputs, "
                      "1 fault; this observer has other sizes");
-  const observer::ObserverDesign d = observer::design_observer(p);
   const Eigen::MatrixXd gf = d.gamma_f();
   runs::TakeoffObserverGains g;
   for (int i = 0; i < 2; ++i) {
@@ -160,7 +163,18 @@ runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::stri
   }
   g.sigma = p.sigma;
   g.law = p.law == observer::Law::fast ? FaultLaw::kFast : FaultLaw::kAdaptive;
+  set_measurement_noise(p, g);
   return g;
+}
+
+runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::string& observer_law) {
+  observer::ObserverProblem p = codegen::observer_problem_of(s);
+  if (!observer_law.empty()) p.law = *observer::law_from_name(observer_law);
+  if (p.A.rows() != 2 || p.B.cols() != 1 || p.C.rows() != 2 || p.E.cols() != 1)
+    throw InputError(s.file, s.observer_line, "observer",
+                     "the fault scenarios fly the take-off observer of (58)-(60): 2 states, 1 input, 2 outputs, "
+                     "1 fault; this observer has other sizes");
+  return takeoff_gains(observer::design_observer(p));
 }
 
 std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file) {
@@ -189,6 +203,9 @@ std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const
   }
   g.sigma = o.sigma;
   g.law = o.law == "fast" ? FaultLaw::kFast : FaultLaw::kAdaptive;
+  // The noise is the sensors' (the spec's), not the design's: a design is flown through the
+  // measurement noise of the spec it is simulated with.
+  set_measurement_noise(codegen::observer_problem_of(s), g);
   return g;
 }
 

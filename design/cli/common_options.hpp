@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "design/lmi/design_observer.hpp"
 #include "design/runs/run_scenario.hpp"
 #include "design/spec/spec.hpp"
 
@@ -34,6 +35,14 @@ struct TuningOverrides {
 void add_tuning_overrides(CLI::App* command, TuningOverrides& o);
 // Checks the given overrides (the loader never saw them) and applies them to s.tuning.
 void apply_tuning_overrides(const TuningOverrides& o, spec::Spec& s);
+
+// The measurement noise of an observer problem (observer.measurement_noise) into the gains the
+// noisy fault scenarios fly with.
+void set_measurement_noise(const observer::ObserverProblem& p, runs::TakeoffObserverGains& g);
+
+// A designed take-off observer (2 states, 1 input, 2 outputs, 1 fault; InputError otherwise)
+// in the runtime's arrays, with its problem's measurement noise.
+runs::TakeoffObserverGains takeoff_gains(const observer::ObserverDesign& d);
 
 // Designs the spec's observer (LMI + certificate) as the take-off observer the fault
 // scenarios fly; law overridable ("" = the spec's). NoSolution when the LMI has no answer.

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/cli/observer_selection_report.hpp"
 #include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
 #include "design/common/text_checks.hpp"
@@ -174,6 +175,7 @@ std::string design_report_markdown(const DesignReport& r) {
   vehicle_section(o, s);
   if (!r.plausibility.empty()) o << "### Plausibility\n\n```\n" << r.plausibility << "```\n\n";
   if (r.observer) observer_section(o, *r.observer);
+  if (r.selection) o << observer_selection_markdown(*r.selection, r.selection_plot);
   if (r.tuning) tuning_section(o, *r.tuning, r.convergence_plot);
   if (r.laws && r.laws->results.size() > 1) law_section(o, *r.laws);
   else o << "## Tuning\n\nSkipped (`--no-tune`): the spec's gains are the design's.\n\n";

@@ -9,6 +9,7 @@
 #include "codegen/generate.hpp"
 #include "design/cli/design_verification.hpp"
 #include "design/lmi/design_observer.hpp"
+#include "design/observer/observer_selection.hpp"
 #include "design/spec/spec.hpp"
 #include "design/tuning/law_choice.hpp"
 #include "design/tuning/tuner.hpp"
@@ -18,6 +19,8 @@ namespace rotorforge::cli {
 struct DesignReport {
   const spec::Spec* spec = nullptr;
   const observer::ObserverDesign* observer = nullptr;  // null: no observer
+  const observer::ObserverSelection* selection = nullptr;  // null: Gamma and alpha as given
+  std::string selection_plot;                               // its figure, empty without gnuplot
   const tuning::TuningResult* tuning = nullptr;        // the shipped law's; null: --no-tune
   const tuning::LawChoice* laws = nullptr;             // both laws' tunings; null: --no-tune
   std::string convergence_plot;

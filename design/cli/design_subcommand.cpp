@@ -26,6 +26,10 @@
 #include "design/lmi/design_observer.hpp"
 #include "design/lmi/observer_json.hpp"
 #include "design/lmi/observer_yaml.hpp"
+#include "design/cli/observer_selection_report.hpp"
+#include "design/observer/estimation_cost.hpp"
+#include "design/observer/observer_selection.hpp"
+#include "design/observer/selection_json.hpp"
 #include "design/runs/plausibility.hpp"
 #include "design/cli/design_report.hpp"
 #include "design/report/html_report.hpp"
@@ -95,12 +99,29 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     // 1. Observer LMI (51), certified.
     std::optional<observer::ObserverDesign> obs;
     std::optional<runs::TakeoffObserverGains> takeoff;
+    std::optional<observer::ObserverSelection> selection;
     if (s.observer.IsDefined() && !s.observer.IsNull()) {
       const observer::ObserverProblem problem = codegen::observer_problem_of(s);
-      LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
-      obs = observer::design_observer(problem, beat.options());
+      if (problem.select_by_simulation && observer::takeoff_sized(problem)) {
+        // Gamma and the decay rate by simulated estimation cost, every candidate certified.
+        selection = observer::select_observer(problem);
+        obs = selection->design;
+        takeoff = takeoff_gains(*obs);
+        rep.selection = &*selection;
+        rep.selection_plot = plot_observer_selection(out.staging().string(), *selection);
+        char buf[240];
+        std::snprintf(buf, sizeof buf,
+                      "[1/5] lmi: observer selection, %zu candidates in %.2f s: Gamma %.4g, decay rate %.4g 1/s, "
+                      "RMS error %.3g noise-free, %.3g with the spec's noise",
+                      selection->candidates.size(), selection->seconds, selection->best().gamma,
+                      selection->best().decay_rate, selection->best().noise_free_error, selection->best().noisy_error);
+        say(buf);
+      } else {
+        LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
+        obs = observer::design_observer(problem, beat.options());
+        takeoff = takeoff_observer(s, "");
+      }
       rep.observer = &*obs;
-      takeoff = takeoff_observer(s, "");
       out.stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");
       char buf[200];
       std::snprintf(buf, sizeof buf, "[1/5] lmi: %s observer, certified, poles max Re %.4g, %.1f ms",
@@ -151,6 +172,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     codegen::Design d = codegen::design_from_spec(
         s, gains, shipped == runs::ControllerKind::kBackstepping ? AttitudeLaw::kBackstepping : AttitudeLaw::kSlidingMode);
     if (obs) d.observer = codegen::observer_design_block(*obs, s.controller.sample_period);
+    if (selection) d.observer->selection = observer::selection_to_json(*selection);
     const codegen::OutputFiles files = codegen::generated_files(d, s.file, true);
     for (const auto& [name, content] : files) out.stage(name, content);
     rep.design_files = files;

@@ -119,7 +119,11 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
         runs::RunOptions ro;
         const std::string csv = std::string(name) + "_" + law + ".csv";
         ro.trace_file = trace_path(plot_dir, csv);
-        const sim::SimulationResult r = run_with_observer(final_spec, *sc, ro, law);
+        // The shipped observer for its own law (the design's, selected or as given); the
+        // other law as the spec's observer block designs it.
+        const bool shipped_law = (observer->law == FaultLaw::kFast) == (std::string(law) == "fast");
+        const sim::SimulationResult r =
+            run_with_observer(final_spec, *sc, ro, shipped_law ? "" : law, shipped_law ? observer : nullptr);
         FaultEstimationRow row{name, law, r.metrics.fault_rms_error, r.metrics.fault_max_error,
                                r.metrics.rms_altitude_error, r.metrics.fault_settling_times};
         v.faults.push_back(row);

@@ -17,6 +17,8 @@ ObserverProblem takeoff_with(const Eigen::MatrixXd& a, const std::string& name) 
   p.sigma = kDefaultSigma;
   p.law = Law::adaptive;
   p.objective = default_objective();
+  p.measurement_noise = Eigen::Vector2d(kDefaultAltitudeNoise, kDefaultClimbRateNoise);
+  p.noise_sample_time = kDefaultNoiseSampleTime;
   return p;
 }
 

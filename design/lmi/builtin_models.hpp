@@ -31,6 +31,12 @@ constexpr double kDefaultDecayRate = 1.0;            // least decay rate [1/s]
 constexpr double kDefaultDiskCenter = -5.0;          // [rad/s]
 constexpr double kDefaultDiskRadius = 5.0;           // [rad/s]: poles within 10 rad/s of 0
 constexpr double kDefaultSectorHalfAngleDeg = 45.0;  // damping ratio >= 0.707
+// Measurement noise of the take-off model's outputs y = [z, dz] (60): an altitude sensor of
+// 1 cm and a vertical speed of 2 cm/s standard deviation, held for 10 ms like scenario III's
+// band-limited noise. Custom models default to no noise.
+constexpr double kDefaultAltitudeNoise = 0.01;       // [m]
+constexpr double kDefaultClimbRateNoise = 0.02;      // [m/s]
+constexpr double kDefaultNoiseSampleTime = 0.01;     // [s]
 
 Objective default_objective();
 ObserverProblem takeoff_problem(double drag_over_mass = kTakeoffDragOverMass);

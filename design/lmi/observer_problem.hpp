@@ -55,6 +55,15 @@ struct ObserverProblem {
   // exact discretisation); > 0: the certificate covers that discrete system as well
   // (discrete_certificate.hpp). 0: the continuous conditions only.
   double sample_period = 0.0;
+  // What the observer's measurements y carry (the `-noisy` scenarios, the simulated selection
+  // of observer_selection.hpp): one standard deviation per output [units of y], band-limited
+  // like scenario III's noise (design/sim/noise.hpp, held for noise_sample_time). The LMIs and
+  // the certificate do not depend on it.
+  Eigen::VectorXd measurement_noise;
+  double noise_sample_time = 0.01;  // [s]
+  // How `rotorforge design` sets Gamma and the decay rate: by simulated estimation cost
+  // (design/observer/observer_selection.hpp), or as given (false: selection: none).
+  bool select_by_simulation = true;
 };
 
 std::string law_name(Law law);

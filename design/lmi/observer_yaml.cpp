@@ -21,7 +21,10 @@ std::string fmt(double v) {
 }
 
 const std::vector<std::string> kTopKeys = {
-    "model", "A", "B", "C", "E", "gamma", "sigma", "law", "objective", "decay_rate", "pole_region"};
+    "model",      "A",          "B",         "C",
+    "E",          "gamma",      "sigma",     "law",
+    "objective",  "decay_rate", "pole_region", "measurement_noise",
+    "noise_sample_time", "selection"};
 const std::vector<std::string> kRegionKeys = {"disk_center", "disk_radius",
                                               "sector_half_angle_deg"};
 
@@ -32,6 +35,7 @@ class BlockReader {
       : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
   int line(const YAML::Node& n) const { return n.Mark().line + 1; }
+  const std::string& file() const { return file_; }
   int line_of(const std::string& key) const { return node_[key] ? line(node_[key]) : line(node_); }
   std::string field(const std::string& key) const { return prefix_ + key; }
   bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
@@ -152,6 +156,43 @@ void read_model(const BlockReader& r, double drag_over_mass, ObserverProblem& p)
   if (p.E.rows() != n)
     r.fail("E", "must have " + std::to_string(n) + " rows like A, it is " + dims(p.E));
   p.Gamma = kDefaultGamma * Eigen::MatrixXd::Identity(p.E.cols(), p.E.cols());
+  p.measurement_noise = Eigen::VectorXd::Zero(p.C.rows());  // no sensor data to default from
+}
+
+// observer.measurement_noise: one standard deviation per output of y = C x, and the time the
+// band-limited noise holds each sample (scenario III's convention, design/sim/noise.hpp).
+void read_noise(const BlockReader& r, ObserverProblem& p) {
+  const auto outputs = p.C.rows();
+  if (r.has("measurement_noise")) {
+    const YAML::Node n = r.get("measurement_noise");
+    const std::string expected = "must be a list of " + std::to_string(outputs) +
+                                 " standard deviations, one per measured output of y = C x";
+    if (!n.IsSequence()) r.fail("measurement_noise", expected);
+    if (static_cast<Eigen::Index>(n.size()) != outputs)
+      r.fail("measurement_noise", expected + ", it has " + std::to_string(n.size()));
+    p.measurement_noise.resize(outputs);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      double v = 0.0;
+      bool number = n[i].IsScalar();
+      try {
+        if (number) v = n[i].as<double>();
+      } catch (const YAML::BadConversion&) {
+        number = false;
+      }
+      if (!number)
+        throw InputError(r.file(), r.line(n[i]), r.field("measurement_noise"),
+                         "entry " + std::to_string(i + 1) + " is not a number");
+      if (!std::isfinite(v) || v < 0.0)
+        throw InputError(r.file(), r.line(n[i]), r.field("measurement_noise"),
+                         "entry " + std::to_string(i + 1) + " must be a finite number >= 0");
+      p.measurement_noise(static_cast<Eigen::Index>(i)) = v;
+    }
+  }
+  if (r.has("noise_sample_time")) {
+    p.noise_sample_time = r.number("noise_sample_time");
+    if (!(p.noise_sample_time > 0.0) || p.noise_sample_time > 1.0)
+      r.fail("noise_sample_time", "must lie in (0, 1] s");
+  }
 }
 
 void read_gains(const BlockReader& r, ObserverProblem& p) {
@@ -176,6 +217,11 @@ void read_gains(const BlockReader& r, ObserverProblem& p) {
     const auto l = law_from_name(law);
     if (!l) r.fail("law", "'" + law + "' is not adaptive or fast");
     p.law = *l;
+  }
+  if (r.has("selection")) {
+    const std::string how = r.text("selection");
+    if (how != "simulated" && how != "none") r.fail("selection", "'" + how + "' is not simulated or none");
+    p.select_by_simulation = how == "simulated";
   }
 }
 
@@ -244,6 +290,16 @@ const std::vector<SpecKey>& observer_spec_keys() {
       {"pole_region", "map", "disk and sector below", "-",
        "LMI region for eig(A - L C) (Chilali-Gahinet); giving it replaces the default, {} removes "
        "it"},
+      {"measurement_noise", "list of p numbers", "[" + fmt(kDefaultAltitudeNoise) + ", " +
+       fmt(kDefaultClimbRateNoise) + "] (take-off), zeros (custom)", "units of y",
+       "standard deviation of the noise on each measured output of y = C x, band-limited (held for "
+       "noise_sample_time); flown by the -noisy scenarios and by the design's observer selection"},
+      {"noise_sample_time", "number", fmt(kDefaultNoiseSampleTime), "s",
+       "time each sample of the measurement noise is held (scenario III's band-limited noise)"},
+      {"selection", "simulated or none", "simulated", "-",
+       "how rotorforge design sets gamma and decay_rate: chosen on a grid by the simulated "
+       "estimation error over steps, a ramp and sines under measurement_noise, every candidate "
+       "certified; or none, as given here (lmi and generate always use them as given)"},
       {"pole_region.disk_center", "number", fmt(kDefaultDiskCenter), "rad/s",
        "center of the disk on the real axis"},
       {"pole_region.disk_radius", "number", fmt(kDefaultDiskRadius), "rad/s",
@@ -266,6 +322,7 @@ ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::s
   read_model(r, drag_over_mass, p);
   read_gains(r, p);
   read_objective(r, file, p);
+  read_noise(r, p);
   return p;
 }
 

@@ -64,7 +64,7 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains
   ControllerConfig<double> cfg = spec.controller_config(law, scenario.control_filter);
   cfg.gains = gains;
   if (opt.observer) {
-    ObservedController ctrl(cfg, *opt.observer, scenario.fault_compensation);
+    ObservedController ctrl(cfg, *opt.observer, scenario.fault_compensation, scenario.observer_noise);
     if (!ctrl.configured())
       throw InputError(spec.file, spec.observer_line, "observer", "the designed observer could not be configured");
     return sim::simulate(scenario, spec.vehicle, ctrl, so);

@@ -2,8 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rotorforge::sim {
+
+NoiseSpec unit_band_limited(double sample_time, int channels, std::uint64_t seed) {
+  NoiseSpec n;
+  n.enabled = true;
+  n.power = sample_time;
+  n.sample_time = sample_time;
+  n.clip = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 6; ++c) n.channels[static_cast<std::size_t>(c)] = c < channels;
+  n.seed = seed;
+  return n;
+}
 
 BandLimitedNoise::BandLimitedNoise(const NoiseSpec& spec)
     : spec_(spec), stddev_(std::sqrt(spec.power / spec.sample_time)) {

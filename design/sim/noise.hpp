@@ -20,6 +20,11 @@ struct NoiseSpec {
   std::uint64_t seed = 1;
 };
 
+// The same generator at unit variance, unclipped, on the first `channels` (<= 6) channels:
+// power = sample time makes each held sample's variance 1, so that a caller scales channel i
+// by its own standard deviation (the observer's measurement noise, observer.measurement_noise).
+NoiseSpec unit_band_limited(double sample_time, int channels, std::uint64_t seed);
+
 class BandLimitedNoise {
  public:
   explicit BandLimitedNoise(const NoiseSpec& spec);

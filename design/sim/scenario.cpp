@@ -103,6 +103,16 @@ std::vector<Scenario> make_builtins() {
     s.fault_compensation = true;
     v.push_back(s);
   }
+  // Noisy variants: the observer reads y with the spec's observer.measurement_noise (item 1 of
+  // the observer work; the plain scenarios stay noise-free).
+  for (const char* base : {"takeoff-step-fault", "takeoff-sine-fault", "climb-step-fault", "climb-sine-fault",
+                           "takeoff-step-fault-ftc", "takeoff-sine-fault-ftc"}) {
+    Scenario s = *find_scenario(v, base);
+    s.name += "-noisy";
+    s.description += "; the observer's measurements carry the spec's observer.measurement_noise";
+    s.observer_noise = true;
+    v.push_back(s);
+  }
   for (Scenario& m : builtin_missions()) v.push_back(std::move(m));
   return v;
 }

@@ -35,6 +35,9 @@ struct Scenario {
   FaultSpec fault;                         // on the thrust channel
   bool control_filter = false;             // the paper's 8/(s+8) on U1..U3 (Fig. 5(b))
   bool fault_compensation = false;         // subtract the observer's estimate in U4
+  // The observer reads its measurements with the spec's observer.measurement_noise (the
+  // "-noisy" variants; design/runs/observed_controller.hpp).
+  bool observer_noise = false;
   // A scenario that needs a particular plant model (the linear take-off of Section V.B)
   // names it here; otherwise the spec's or the command line's plant is flown.
   std::optional<model::PlantModel> plant;
@@ -46,7 +49,9 @@ struct Scenario {
 // The built-in scenarios, by name: paper-I, paper-I-offset, paper-II, paper-II-filtered,
 // paper-III; takeoff-step-fault, takeoff-sine-fault (the linear take-off model (58)-(60));
 // climb-step-fault, climb-sine-fault (the same faults on the full plant); and the "-ftc"
-// variants of the four fault scenarios, which subtract the observer's estimate in U4; then
+// variants of the four fault scenarios, which subtract the observer's estimate in U4; the
+// "-noisy" variants of the four plain fault scenarios and of the two take-off "-ftc" ones,
+// whose observer reads its measurements with the spec's observer.measurement_noise; then
 // the missions takeoff-hover-land, waypoint-square and figure8 (builtin_missions.hpp).
 const std::vector<Scenario>& builtin_scenarios();
 // nullptr when no scenario has that name.

@@ -250,6 +250,8 @@ std::vector<KeyInfo> make_table() {
   t.push_back(num("scenarios[].fault.frequency", "1", 0, 1e4, false, "rad/s", "Sine frequency"));
   t.push_back(boolean("scenarios[].control_filter", "false", "Filter U1..U3 with the control filter"));
   t.push_back(boolean("scenarios[].fault_compensation", "false", "Subtract the observer's fault estimate in U4"));
+  t.push_back(boolean("scenarios[].observer_noise", "false",
+                      "The observer reads its measurements with observer.measurement_noise"));
 
   // tuning (the tuner reads these).
   t.push_back(block("tuning", "Gain auto-tuning by simulated tracking cost"));

@@ -300,6 +300,7 @@ void build_scenario(const Loader& L, const YAML::Node& item, const Spec& spec, s
   if (has("fault.frequency")) s.fault.frequency = num("fault.frequency");
   if (has("control_filter")) s.control_filter = item["control_filter"].as<bool>();
   if (has("fault_compensation")) s.fault_compensation = item["fault_compensation"].as<bool>();
+  if (has("observer_noise")) s.observer_noise = item["observer_noise"].as<bool>();
 
   // Consistency the table cannot express.
   if (s.fault.kind == sim::FaultSpec::Kind::kSteps) {

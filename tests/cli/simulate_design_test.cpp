@@ -36,6 +36,34 @@ TEST(SimulateDesign, FliesTheDesignsObserverAsShipped) {
   EXPECT_LT(fault_rms(d.path() / "faster"), 0.5 * fault_rms(d.path() / "shipped"));
 }
 
+TEST(SimulateDesign, NoisyVariantsCorruptOnlyTheObserversMeasurements) {
+  TempDir d;
+  const std::string sim = "-q simulate --scenario ";
+  // GIVEN the built-in spec: the plain sine fault is noise-free, its -noisy variant reads y
+  // with observer.measurement_noise
+  ASSERT_EQ(run_cli(sim + "takeoff-sine-fault -o " + d.str() + "/plain").code, 0);
+  const CliResult noisy = run_cli(sim + "takeoff-sine-fault-noisy -o " + d.str() + "/noisy");
+  ASSERT_EQ(noisy.code, 0) << noisy.err;
+  EXPECT_NE(fault_rms(d.path() / "plain"), fault_rms(d.path() / "noisy"));
+  // WHEN the spec sets the noise to zero, THEN the noisy variant is the plain flight exactly
+  const CliResult spec = run_cli("spec --print");
+  ASSERT_EQ(spec.code, 0);
+  std::string text = spec.out;
+  const std::size_t at = text.find("\nobserver:");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 10, "\n  measurement_noise: [0, 0]");
+  const fs::path quiet = d.write("quiet.yaml", text);
+  ASSERT_EQ(run_cli(sim + "takeoff-sine-fault-noisy " + quiet.string() + " -o " + d.str() + "/zero").code, 0);
+  EXPECT_EQ(fault_rms(d.path() / "plain"), fault_rms(d.path() / "zero"));
+  // AND a bad noise entry is a bad input naming the file, line and field
+  text.replace(text.find("[0, 0]"), 6, "[0, -1]");
+  const CliResult bad = run_cli(sim + "takeoff-sine-fault-noisy " + d.write("bad.yaml", text).string() + " -o " +
+                                d.str() + "/bad");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("bad.yaml:"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("observer.measurement_noise"), std::string::npos) << bad.err;
+}
+
 TEST(SimulateDesign, DesignExcludesGainsAndObserverLawAndABadFileIsExit2) {
   TempDir d;
   ASSERT_EQ(run_cli("-q generate -o " + d.str() + "/gen").code, 0);

@@ -136,6 +136,28 @@ TEST(DesignFile, OutOfRangeUnknownAndInconsistentFieldsAreRejected) {
   EXPECT_EQ(with([](Json& b) { b["spec"]["hash"]["value"] = "12ab"; }), "spec.hash.value");
   EXPECT_EQ(with([](Json& b) { b["observer"]["L"].erase(1); }), "observer.L");
   EXPECT_EQ(with([](Json& b) { b["observer"]["GammaF"][0][1] = 123.0; }), "observer.GammaF[0]");
+  // The observer selection's block is optional, strict when present, and must name the Gamma
+  // the observer runs.
+  const Json selection = {{"gamma", 10.0},          {"decay_rate", 1.0},         {"noise_free_rms_error", 0.1},
+                          {"noisy_rms_error", 0.2}, {"measurement_noise", {0.01, 0.02}}, {"candidates", 78},
+                          {"certified_candidates", 78}, {"seconds", 0.5}};
+  EXPECT_EQ(with([&](Json& b) { b["observer"]["selection"] = selection; }), "");
+  EXPECT_EQ(with([&](Json& b) {
+              b["observer"]["selection"] = selection;
+              b["observer"]["selection"]["gamma"] = 11.0;
+            }),
+            "observer.selection.gamma");
+  EXPECT_EQ(with([&](Json& b) {
+              b["observer"]["selection"] = selection;
+              b["observer"]["selection"]["measurement_noise"] = {0.01};
+            }),
+            "observer.selection.measurement_noise");
+  EXPECT_EQ(with([&](Json& b) {
+              b["observer"]["selection"] = selection;
+              b["observer"]["selection"]["cost"] = 1.0;
+            }),
+            "observer.selection.cost");
+  EXPECT_EQ(with([](Json& b) { b["observer"]["selection"] = 1.0; }), "observer.selection");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["namespace"] = "class"; }), "codegen.namespace");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["header"] = "../x.hpp"; }), "codegen.header");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["scalar"] = "half"; }), "codegen.scalar");

@@ -114,6 +114,46 @@ TEST(ObserverYaml, BadValuesNameKeyAndLine) {
   EXPECT_EQ(shape.line(), 4);
 }
 
+TEST(ObserverYaml, MeasurementNoiseAndSelection) {
+  // The take-off model has a default noise on y = [z, dz]; a custom model none.
+  const ObserverProblem def = parse("observer:\n");
+  ASSERT_EQ(def.measurement_noise.size(), 2);
+  EXPECT_EQ(def.measurement_noise(0), kDefaultAltitudeNoise);
+  EXPECT_EQ(def.measurement_noise(1), kDefaultClimbRateNoise);
+  EXPECT_TRUE(def.select_by_simulation);
+  const ObserverProblem given =
+      parse("observer:\n  measurement_noise: [0.002, 0]\n  noise_sample_time: 0.02\n  selection: none\n");
+  EXPECT_EQ(given.measurement_noise(0), 0.002);
+  EXPECT_EQ(given.measurement_noise(1), 0.0);
+  EXPECT_EQ(given.noise_sample_time, 0.02);
+  EXPECT_FALSE(given.select_by_simulation);
+  const ObserverProblem custom =
+      parse("observer:\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
+  ASSERT_EQ(custom.measurement_noise.size(), 1);
+  EXPECT_EQ(custom.measurement_noise(0), 0.0);
+
+  // Bad inputs name the file, line and field, and say what was expected.
+  const InputError wrong_length = error_of("observer:\n  measurement_noise: [0.01]\n");
+  EXPECT_EQ(wrong_length.field(), "observer.measurement_noise");
+  EXPECT_EQ(wrong_length.line(), 2);
+  EXPECT_NE(std::string(wrong_length.what()).find("list of 2 standard deviations"), std::string::npos)
+      << wrong_length.what();
+  const InputError negative = error_of("observer:\n  measurement_noise:\n    - 0.01\n    - -1\n");
+  EXPECT_EQ(negative.field(), "observer.measurement_noise");
+  EXPECT_EQ(negative.line(), 4);
+  EXPECT_NE(std::string(negative.what()).find("entry 2 must be a finite number >= 0"), std::string::npos);
+  EXPECT_NE(std::string(error_of("observer:\n  measurement_noise: [a, 1]\n").what()).find("entry 1 is not a number"),
+            std::string::npos);
+  EXPECT_EQ(error_of("observer:\n  measurement_noise: 0.01\n").field(), "observer.measurement_noise");
+  EXPECT_EQ(error_of("observer:\n  measurement_noise: [.nan, 0]\n").field(), "observer.measurement_noise");
+  EXPECT_EQ(error_of("observer:\n  noise_sample_time: 0\n").field(), "observer.noise_sample_time");
+  EXPECT_EQ(error_of("observer:\n  noise_sample_time: fast\n").field(), "observer.noise_sample_time");
+  const InputError how = error_of("observer:\n  law: fast\n  selection: grid\n");
+  EXPECT_EQ(how.field(), "observer.selection");
+  EXPECT_EQ(how.line(), 3);
+  EXPECT_NE(std::string(how.what()).find("simulated or none"), std::string::npos);
+}
+
 TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
   std::set<std::string> listed;
   for (const auto& k : observer_spec_keys()) {
@@ -134,7 +174,7 @@ TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
   }
   EXPECT_EQ(listed.count("pole_region.disk_center"), 1u);
   EXPECT_EQ(listed.count("sigma"), 1u);
-  EXPECT_EQ(listed.size(), 14u);
+  EXPECT_EQ(listed.size(), 17u);
 }
 
 TEST(ObserverYaml, DocumentationTableMatchesTheKeyTable) {

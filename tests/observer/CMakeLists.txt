@@ -11,3 +11,9 @@ set_target_properties(rotorforge_fault_observer_strict PROPERTIES CXX_STANDARD 1
 target_compile_options(rotorforge_fault_observer_strict PRIVATE
   -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror -fno-exceptions -fno-rtti)
 add_dependencies(rotorforge_observer_tests rotorforge_fault_observer_strict)
+
+# The choice of Gamma and the decay rate by simulated estimation cost (design/observer).
+add_executable(rotorforge_observer_selection_tests observer_selection_test.cpp)
+target_link_libraries(rotorforge_observer_selection_tests PRIVATE rotorforge_observer GTest::gtest_main)
+target_compile_options(rotorforge_observer_selection_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_observer_selection_tests)

@@ -1,0 +1,99 @@
+// Observer selection by simulated estimation cost (design/observer/observer_selection.hpp):
+// only certified designs are chosen, the cost picks the best of them, and the grid shows the
+// trade-off it is made for (a higher Gamma tracks better and amplifies the noise more).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "design/common/errors.hpp"
+#include "design/lmi/builtin_models.hpp"
+#include "design/observer/estimation_cost.hpp"
+#include "design/observer/observer_selection.hpp"
+
+namespace rotorforge::observer {
+namespace {
+
+ObserverProblem selection_takeoff() {
+  ObserverProblem p = takeoff_problem();
+  p.sample_period = 1e-3;  // the built-in spec's controller period
+  return p;
+}
+
+TEST(ObserverSelection, ChoosesTheCheapestCertifiedCandidate) {
+  // GIVEN the take-off model with the default measurement noise
+  SelectionOptions o;
+  o.gammas = {10.0, 100.0, 1000.0};
+  o.decay_rates = {0.5, 2.0};
+  // WHEN Gamma and the decay rate are selected
+  const ObserverSelection s = select_observer(selection_takeoff(), o);
+  // THEN every pair was tried, the chosen one is certified, and no certified one costs less
+  ASSERT_EQ(s.candidates.size(), 6u);
+  EXPECT_TRUE(s.best().certified);
+  for (const SelectionCandidate& c : s.candidates)
+    if (c.certified) EXPECT_GE(c.noisy_error, s.best().noisy_error) << c.gamma << " " << c.decay_rate;
+  // AND the design carries the chosen numbers and passes its certificate, checked again here
+  EXPECT_DOUBLE_EQ(s.design.problem.Gamma(0, 0), s.best().gamma);
+  EXPECT_DOUBLE_EQ(s.design.problem.objective.decay_rate, s.best().decay_rate);
+  const Certificate again =
+      certify(s.design.problem, ObserverGains{s.design.P, s.design.Y, s.design.F, s.design.L}, s.design.objective_value);
+  EXPECT_TRUE(again.passed) << again.first_failure << ": " << again.reason;
+  EXPECT_NE(again.find("discrete_error_stable"), nullptr);
+  // AND the noise costs accuracy at the chosen point
+  EXPECT_LT(s.best().noise_free_error, s.best().noisy_error);
+}
+
+TEST(ObserverSelection, HigherGammaTracksBetterAndAmplifiesTheNoise) {
+  SelectionOptions o;
+  o.gammas = {10.0, 100.0, 1000.0, 10000.0};
+  o.decay_rates = {0.5};
+  const ObserverSelection s = select_observer(selection_takeoff(), o);
+  for (std::size_t i = 1; i < s.candidates.size(); ++i) {
+    const SelectionCandidate &lo = s.candidates[i - 1], &hi = s.candidates[i];
+    ASSERT_TRUE(lo.certified && hi.certified);
+    EXPECT_LT(hi.noise_free_error, lo.noise_free_error) << hi.gamma;
+    EXPECT_GT(hi.noise_error, lo.noise_error) << hi.gamma;
+  }
+  // The trade-off is real at the default noise: neither end of the grid is chosen.
+  EXPECT_GT(s.best().gamma, 10.0);
+  EXPECT_LT(s.best().gamma, 10000.0);
+}
+
+TEST(ObserverSelection, WithoutNoiseTheNoiseTermVanishes) {
+  ObserverProblem p = selection_takeoff();
+  p.measurement_noise.setZero();
+  SelectionOptions o;
+  o.gammas = {100.0};
+  o.decay_rates = {1.0};
+  const ObserverSelection s = select_observer(p, o);
+  EXPECT_EQ(s.best().noise_error, 0.0);
+  EXPECT_EQ(s.best().noisy_error, s.best().noise_free_error);
+}
+
+TEST(ObserverSelection, RefusesOtherSizesAndReportsAnUncertifiableGrid) {
+  ObserverProblem p = selection_takeoff();
+  p.A = Eigen::MatrixXd::Identity(3, 3);
+  EXPECT_THROW(select_observer(p), InputError);
+  // A decay rate the pole disk (|z + 5| < 5) cannot hold: no candidate is certified.
+  SelectionOptions o;
+  o.gammas = {100.0};
+  o.decay_rates = {20.0};
+  EXPECT_THROW(select_observer(selection_takeoff(), o), NoSolution);
+}
+
+TEST(EstimationCost, SineErrorFallsWithGammaAsTheIssueMeasured) {
+  // Law (49) at decay rate 0.5 and Gamma = 1000 tracks 1.5 sin t to about 1e-3 (issue 15's
+  // independent check); at Gamma = 10 it misses most of the sine.
+  ObserverProblem p = selection_takeoff();
+  p.objective.kind = ObjectiveKind::feasibility;
+  p.objective.decay_rate = 0.5;
+  const ObserverDesign d = design_observer(p);
+  FaultSignal sine{"sine", sim::FaultSpec::paper_sine()};
+  EstimationRun run;
+  const double slow = estimation_rms(p, d.L, 10.0 * d.F, sine, run);
+  const double fast = estimation_rms(p, d.L, 1000.0 * d.F, sine, run);
+  EXPECT_GT(slow, 0.3);
+  EXPECT_LT(fast, 0.03);
+}
+
+}  // namespace
+}  // namespace rotorforge::observer
