@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "codegen/design_file.hpp"
+#include "codegen/observer_from_spec.hpp"
 #include "design/cli/common_options.hpp"
 #include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
@@ -85,6 +86,8 @@ VerifyInput load_verify_input(const std::string& input, const std::string& spec_
   in.spec = spec::load_spec(campaign);
   apply_design(d, in.spec);
   in.design_observer = observer_of(d);
+  // The noisy scenarios' measurement noise is the campaign spec's sensors', not the design's.
+  if (in.design_observer) set_measurement_noise(codegen::observer_problem_of(in.spec), *in.design_observer);
   in.source = input;
   in.from_design = true;
   return in;
