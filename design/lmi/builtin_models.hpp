@@ -31,11 +31,12 @@ constexpr double kDefaultDecayRate = 1.0;            // least decay rate [1/s]
 constexpr double kDefaultDiskCenter = -5.0;          // [rad/s]
 constexpr double kDefaultDiskRadius = 5.0;           // [rad/s]: poles within 10 rad/s of 0
 constexpr double kDefaultSectorHalfAngleDeg = 45.0;  // damping ratio >= 0.707
-// Measurement noise of the take-off model's outputs y = [z, dz] (60): an altitude sensor of
-// 1 cm and a vertical speed of 2 cm/s standard deviation, held for 10 ms like scenario III's
-// band-limited noise. Custom models default to no noise.
-constexpr double kDefaultAltitudeNoise = 0.01;       // [m]
-constexpr double kDefaultClimbRateNoise = 0.02;      // [m/s]
+// Measurement noise of the take-off model's outputs y = [z, dz] (60): 1 mm and 1 mm/s standard
+// deviation, motion-capture grade (an indoor take-off test), held for 10 ms like scenario
+// III's band-limited noise. Onboard sensors are noisier (docs/observer.md measures the
+// observer selection at 1 cm and 2 cm/s too). Custom models default to no noise.
+constexpr double kDefaultAltitudeNoise = 0.001;      // [m]
+constexpr double kDefaultClimbRateNoise = 0.001;     // [m/s]
 constexpr double kDefaultNoiseSampleTime = 0.01;     // [s]
 
 Objective default_objective();

@@ -14,7 +14,7 @@ namespace {
 
 std::vector<double> default_gammas() {
   std::vector<double> g;
-  for (int k = 4; k <= 16; ++k) g.push_back(std::pow(10.0, k / 4.0));
+  for (int k = 4; k <= 20; ++k) g.push_back(std::pow(10.0, k / 4.0));
   return g;
 }
 
@@ -39,7 +39,8 @@ ObserverSelection select_observer(const ObserverProblem& base, const SelectionOp
                      "outputs, 1 fault; this observer has other sizes (use selection: none)");
   const std::vector<double> gammas = options.gammas.empty() ? default_gammas() : options.gammas;
   const std::vector<double> alphas =
-      options.decay_rates.empty() ? std::vector<double>{0.25, 0.5, 1.0, 2.0, 4.0, 8.0} : options.decay_rates;
+      options.decay_rates.empty() ? std::vector<double>{0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0}
+                                  : options.decay_rates;
   const std::vector<FaultSignal> signals = selection_signals();
   FaultSignal no_fault{"none", sim::FaultSpec{}};
 
@@ -51,6 +52,11 @@ ObserverSelection select_observer(const ObserverProblem& base, const SelectionOp
     ObserverProblem p = base;
     p.objective.kind = ObjectiveKind::feasibility;
     p.objective.decay_rate = alpha;
+    // The disk sets the observer's bandwidth with alpha: poles of A - L C within [alpha, 3 alpha]
+    // of the imaginary axis. The spec's disk bounds the bandwidth against noise; here the
+    // simulated noise cost does that, so the disk follows the candidate (the sector stays).
+    p.objective.region.disk_center = -2.0 * alpha;
+    p.objective.region.disk_radius = alpha;
     // One CSDP solve at this alpha (Gamma is not in the LMIs), certified with the first Gamma.
     p.Gamma = Eigen::MatrixXd::Constant(1, 1, gammas.front());
     std::optional<ObserverDesign> solved;

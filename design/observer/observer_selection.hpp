@@ -1,6 +1,6 @@
 // Choosing the fault observer by simulated estimation cost: the learning rate Gamma of (49)
-// and the least decay rate alpha of the LMI design (He(P A - Y C) + 2 alpha P < 0 with (51))
-// are picked on a grid by the estimation error the runtime observer makes on a set of faults
+// and the least decay rate alpha of the LMI design (He(P A - Y C) + 2 alpha P < 0 with (51),
+// with a pole disk that follows alpha) are picked on a grid by the estimation error the runtime observer makes on a set of faults
 // (fault_signals.hpp) under the spec's measurement noise (observer.measurement_noise).
 //
 // A high Gamma tracks a changing fault closely and amplifies the noise; the grid shows that
@@ -24,8 +24,8 @@
 namespace rotorforge::observer {
 
 struct SelectionOptions {
-  std::vector<double> gammas;       // empty: 10^(k/4), k = 4..16 (10 to 1e4)
-  std::vector<double> decay_rates;  // empty: 0.25, 0.5, 1, 2, 4, 8 [1/s]
+  std::vector<double> gammas;       // empty: 10^(k/4), k = 4..20 (10 to 1e5)
+  std::vector<double> decay_rates;  // empty: 0.5, 1, 2, ..., 64 [1/s]
   double duration = 25.0;           // [s] of each simulated fault
   std::uint64_t seed = 1;           // of the noise (the same for every candidate)
 };
@@ -49,9 +49,11 @@ struct ObserverSelection {
   const SelectionCandidate& best() const { return candidates[chosen]; }
 };
 
-// base: the spec's observer problem (take-off sized: estimation_cost.hpp). Its pole region,
-// law, sigma, sample period and measurement noise are kept; Gamma and the decay rate are
-// chosen, the objective becomes `feasibility` at the chosen decay rate. Throws InputError for a
+// base: the spec's observer problem (take-off sized: estimation_cost.hpp). Its law, sigma,
+// sample period, measurement noise and damping sector are kept; Gamma and the decay rate
+// alpha are chosen, the objective becomes `feasibility` at alpha and the pole disk follows
+// alpha (center -2 alpha, radius alpha: the poles of A - L C within [alpha, 3 alpha] of the
+// imaginary axis). Throws InputError for a
 // problem of other sizes and NoSolution("lmi", ...) when no candidate is certified.
 ObserverSelection select_observer(const ObserverProblem& base, const SelectionOptions& options = {});
 

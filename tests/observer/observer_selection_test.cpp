@@ -30,7 +30,9 @@ TEST(ObserverSelection, ChoosesTheCheapestCertifiedCandidate) {
   ASSERT_EQ(s.candidates.size(), 6u);
   EXPECT_TRUE(s.best().certified);
   for (const SelectionCandidate& c : s.candidates)
-    if (c.certified) EXPECT_GE(c.noisy_error, s.best().noisy_error) << c.gamma << " " << c.decay_rate;
+    if (c.certified) {
+      EXPECT_GE(c.noisy_error, s.best().noisy_error) << c.gamma << " " << c.decay_rate;
+    }
   // AND the design carries the chosen numbers and passes its certificate, checked again here
   EXPECT_DOUBLE_EQ(s.design.problem.Gamma(0, 0), s.best().gamma);
   EXPECT_DOUBLE_EQ(s.design.problem.objective.decay_rate, s.best().decay_rate);
@@ -45,7 +47,7 @@ TEST(ObserverSelection, ChoosesTheCheapestCertifiedCandidate) {
 TEST(ObserverSelection, HigherGammaTracksBetterAndAmplifiesTheNoise) {
   SelectionOptions o;
   o.gammas = {10.0, 100.0, 1000.0, 10000.0};
-  o.decay_rates = {0.5};
+  o.decay_rates = {8.0};
   const ObserverSelection s = select_observer(selection_takeoff(), o);
   for (std::size_t i = 1; i < s.candidates.size(); ++i) {
     const SelectionCandidate &lo = s.candidates[i - 1], &hi = s.candidates[i];
@@ -73,15 +75,19 @@ TEST(ObserverSelection, RefusesOtherSizesAndReportsAnUncertifiableGrid) {
   ObserverProblem p = selection_takeoff();
   p.A = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_THROW(select_observer(p), InputError);
-  // A decay rate the pole disk (|z + 5| < 5) cannot hold: no candidate is certified.
+  // A model whose fault the outputs cannot see (rank(C E) = 0 < rank(E), so E^T P = F C has
+  // no solution with P > 0): no candidate is certified, and the selection says so instead of
+  // choosing one.
+  ObserverProblem blind = selection_takeoff();
+  blind.C(1, 1) = 0.0;
   SelectionOptions o;
-  o.gammas = {100.0};
-  o.decay_rates = {20.0};
-  EXPECT_THROW(select_observer(selection_takeoff(), o), NoSolution);
+  o.gammas = {100.0, 1000.0};
+  o.decay_rates = {4.0};
+  EXPECT_THROW(select_observer(blind, o), NoSolution);
 }
 
 TEST(EstimationCost, SineErrorFallsWithGammaAsTheIssueMeasured) {
-  // Law (49) at decay rate 0.5 and Gamma = 1000 tracks 1.5 sin t to about 1e-3 (issue 15's
+  // Law (49) at decay rate 0.5 and Gamma = 1000 tracks 1.5 sin t to a few 1e-3 (issue 15's
   // independent check); at Gamma = 10 it misses most of the sine.
   ObserverProblem p = selection_takeoff();
   p.objective.kind = ObjectiveKind::feasibility;
@@ -91,8 +97,8 @@ TEST(EstimationCost, SineErrorFallsWithGammaAsTheIssueMeasured) {
   EstimationRun run;
   const double slow = estimation_rms(p, d.L, 10.0 * d.F, sine, run);
   const double fast = estimation_rms(p, d.L, 1000.0 * d.F, sine, run);
-  EXPECT_GT(slow, 0.3);
-  EXPECT_LT(fast, 0.03);
+  EXPECT_LT(fast, 0.01);
+  EXPECT_GT(slow, 20.0 * fast);
 }
 
 }  // namespace
