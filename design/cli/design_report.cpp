@@ -199,7 +199,9 @@ std::string design_report_markdown(const DesignReport& r) {
     o << "\n";
   }
   if (!v.faults.empty()) {
-    o << "### Fault estimation (Section V.B)\n\n| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
+    o << "### Fault estimation (Section V.B)\n\nThe shipped law flies the design's observer (design.json); the other law "
+         "the spec's observer block as given. The `-noisy` runs add the spec's observer.measurement_noise to y.\n\n"
+         "| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
          "settling times [s] |\n| --- | --- | ---: | ---: | ---: | --- |\n";
     for (const FaultEstimationRow& f : v.faults) {
       std::string st;

@@ -109,9 +109,11 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
 
   v.chattering = chattering_against_sign(spec_for(runs::ControllerKind::kBsmc), v.rows);
 
-  // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
+  // Fault estimation, both laws, on the linear take-off model (Figs. 9-10), noise-free and with
+  // the spec's measurement noise on the observer's y.
   if (observer) {
-    for (const char* name : {"takeoff-step-fault", "takeoff-sine-fault"}) {
+    for (const char* name :
+         {"takeoff-step-fault", "takeoff-sine-fault", "takeoff-step-fault-noisy", "takeoff-sine-fault-noisy"}) {
       const sim::Scenario* sc = sim::find_scenario(final_spec.scenarios, name);
       if (!sc) continue;
       std::vector<report::TraceFile> traces;

@@ -40,7 +40,7 @@ std::string plot_observer_selection(const std::string& dir, const observer::Obse
   std::ostringstream g;
   g << "set terminal pngcairo size 900,600 font 'Sans,10' noenhanced\n"
     << "set output 'observer_selection.png'\nset datafile separator ','\nset datafile columnheaders\n"
-    << "set grid\nset logscale xy\nset key top left\n"
+    << "set grid\nset logscale xy\nset key top center opaque box\n"
     << "set title " << report::gp_quote("Observer selection: RMS estimation error against Gamma at decay rate " +
                                         num(b.decay_rate) + " 1/s, measurement noise " +
                                         noise_text(s.design.problem.measurement_noise))
