@@ -222,6 +222,10 @@ void read_gains(const BlockReader& r, ObserverProblem& p) {
     const std::string how = r.text("selection");
     if (how != "simulated" && how != "none") r.fail("selection", "'" + how + "' is not simulated or none");
     p.select_by_simulation = how == "simulated";
+  } else {
+    // A block that sets the learning rate or the LMI objective itself is designed as given.
+    p.select_by_simulation =
+        !(r.has("gamma") || r.has("decay_rate") || r.has("objective") || r.has("pole_region"));
   }
 }
 
@@ -296,7 +300,8 @@ const std::vector<SpecKey>& observer_spec_keys() {
        "noise_sample_time); flown by the -noisy scenarios and by the design's observer selection"},
       {"noise_sample_time", "number", fmt(kDefaultNoiseSampleTime), "s",
        "time each sample of the measurement noise is held (scenario III's band-limited noise)"},
-      {"selection", "simulated or none", "simulated", "-",
+      {"selection", "simulated or none", "simulated (none when gamma, decay_rate, objective or pole_region is given)",
+       "-",
        "how rotorforge design sets gamma and decay_rate: chosen on a grid by the simulated "
        "estimation error over steps, a ramp and sines under measurement_noise, every candidate "
        "certified; or none, as given here (lmi and generate always use them as given)"},

@@ -127,6 +127,10 @@ TEST(ObserverYaml, MeasurementNoiseAndSelection) {
   EXPECT_EQ(given.measurement_noise(1), 0.0);
   EXPECT_EQ(given.noise_sample_time, 0.02);
   EXPECT_FALSE(given.select_by_simulation);
+  // A block that sets Gamma or the objective itself is designed as given, unless it asks.
+  EXPECT_FALSE(parse("observer:\n  gamma: 50\n").select_by_simulation);
+  EXPECT_FALSE(parse("observer:\n  decay_rate: 2\n").select_by_simulation);
+  EXPECT_TRUE(parse("observer:\n  gamma: 50\n  selection: simulated\n").select_by_simulation);
   const ObserverProblem custom =
       parse("observer:\n  A: [[0, 1], [0, 0]]\n  B: [[0], [1]]\n  C: [[1, 0]]\n  E: [[0], [1]]\n");
   ASSERT_EQ(custom.measurement_noise.size(), 1);
