@@ -71,6 +71,9 @@ int run_lmi_design(const observer::ObserverProblem& problem, const std::string& 
             << std::setprecision(3) << "  solved in " << d.solve_seconds * 1e3 << " ms ("
             << d.solver_calls << " CSDP call" << (d.solver_calls == 1 ? "" : "s") << ")\n";
   print_margins(std::cerr, d.certificate);
+  if (d.problem.objective.kind == observer::ObjectiveKind::hinf)
+    std::cerr << std::setprecision(6) << "  H-infinity: L2 gain from measurement noise to e_x <= "
+              << d.certificate.hinf_gain << " (bounded real lemma, certified)\n";
   print_verdict(std::cerr, d.certificate);
   std::cerr << "  wrote " << (fs::path(out_dir) / "observer.json").string() << "\n";
   if (json_stdout) std::cout << text;

@@ -150,6 +150,27 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
                                 Relation::less, value + tol.equality * std::max(value, pn),
                                 "||Y|| = " + number(ny) + " exceeds the bound " + number(value)));
   }
+  if (obj.kind == ObjectiveKind::hinf) {
+    // The bounded real lemma at the reported gamma (design_lmis.hpp), in Eigen alone.
+    const auto n = g.P.rows(), q_out = g.Y.cols();
+    const Eigen::MatrixXd he_i = q + q.transpose() + Eigen::MatrixXd::Identity(n, n);
+    const Eigen::MatrixXd brl = blocks(he_i, g.Y, g.Y.transpose(), -value * value * Eigen::MatrixXd::Identity(q_out, q_out));
+    const double v = max_eig(brl);
+    const double scale = std::max(1.0, pn);
+    cs.push_back(make_condition("hinf_brl", "max eig([[He(P A - Y C) + I, Y], [Y^T, -gamma^2 I]]) / max(1, ||P||) < 0",
+                                v / scale, Relation::less, -tol.strict,
+                                "the bounded real lemma fails at gamma = " + number(value)));
+    // The least gamma with these P, Y: Schur complement of the (1,1) block.
+    cert.hinf_gain = std::numeric_limits<double>::infinity();
+    if (max_eig(he_i) < 0.0) {
+      const Eigen::MatrixXd s = g.Y.transpose() * (-he_i).ldlt().solve(g.Y);
+      cert.hinf_gain = std::sqrt(std::max(0.0, max_eig(s)));
+    }
+    cs.push_back(make_condition("hinf_gain", "the least gamma of the lemma with these P, Y is at most the reported one",
+                                cert.hinf_gain, Relation::less, value * (1.0 + 1e-9) + 1e-12,
+                                "the certified gain " + number(cert.hinf_gain) + " exceeds the reported " +
+                                    number(value)));
+  }
   if (obj.region.has_disk()) {
     const double c = *obj.region.disk_center, r = *obj.region.disk_radius;
     const double v = max_eig(blocks(-r * g.P, q - c * g.P, q.transpose() - c * g.P, -r * g.P));

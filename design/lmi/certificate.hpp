@@ -10,7 +10,8 @@
 //   gain_consistent  ||P L - Y|| small, when L is given as well as Y          (52)
 //   fast_law_lmi     the fast law's condition (design_lmis.hpp), law = fast
 //   observer_stable  spectral abscissa of A - L C < 0
-//   objective        decay_rate_lmi, decay_rate_achieved | gain_bound, and for a pole region
+//   objective        decay_rate_lmi, decay_rate_achieved | gain_bound | hinf_brl, hinf_gain
+//                    (the bounded real lemma of design_lmis.hpp), and for a pole region
 //                    disk_lmi, poles_in_disk, sector_lmi, poles_in_sector
 //   discrete         discrete_error_stable, discrete_lyapunov: the exactly sampled observer at
 //                    problem.sample_period (when > 0), discrete_certificate.hpp
@@ -52,11 +53,16 @@ struct Certificate {
   double spectral_abscissa = std::numeric_limits<double>::quiet_NaN();  // of A - L C
   // of exp(h Ac), the sampled error map (problem.sample_period > 0; discrete_certificate.hpp)
   double discrete_spectral_radius = std::numeric_limits<double>::quiet_NaN();
+  // hinf: the least gamma for which the bounded real lemma holds with the given P and Y,
+  // sqrt(max eig(Y^T (-(He(Q) + I))^-1 Y)), computed here; an upper bound on the L2 gain from
+  // measurement noise to e_x, infinity when He(Q) + I is not negative definite.
+  double hinf_gain = std::numeric_limits<double>::quiet_NaN();
 
   const Condition* find(const std::string& name) const;
 };
 
-// objective_value: the decay rate alpha for decay_rate, the bound t for min_gain.
+// objective_value: the decay rate alpha for decay_rate, the bound t for min_gain, the gain
+// gamma for hinf.
 Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
                     double objective_value, const CertificateTolerances& tol = {});
 

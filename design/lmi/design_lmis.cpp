@@ -53,6 +53,15 @@ ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
              "gain_bound");
     prob.minimise(te);
   }
+  if (obj.kind == ObjectiveKind::hinf) {
+    // The bounded real lemma of (48) with z = e_x (design_lmis.hpp); t is gamma^2.
+    t = prob.scalar("t");
+    const AffineExpr te(*t);
+    prob.add(lmi::symmetric_block(HeQ + AffineExpr::identity(n), Ye,
+                                  -lmi::scaled(te, Eigen::MatrixXd::Identity(q, q))) < 0.0,
+             "hinf_brl");
+    prob.minimise(te);
+  }
   return ObserverLmi{std::move(prob), P, Y, F, t};
 }
 

@@ -13,6 +13,19 @@
 //                   eig(A - L C) within th of the negative real axis (damping >= cos th)
 //   min_gain        [[t I, Y], [Y^T, t I]] >= 0, i.e. ||Y|| <= t; minimise t. With P >= I,
 //                   ||L|| = ||P^-1 Y|| <= t.
+//   hinf_brl        [[He(Q) + I, Y], [Y^T, -g I]] < 0; minimise g = gamma^2. The bounded real
+//                   lemma (Boyd, El Ghaoui, Feron, Balakrishnan, "Linear Matrix Inequalities in
+//                   System and Control Theory", SIAM 1994, sec. 6.3.2, with the Schur
+//                   complement of the output term) for the state-error dynamics (48) driven by
+//                   noise v on the measurement, y = C x + v:
+//                       de_x/dt = (A - L C) e_x + L v,   z = e_x,
+//                   with V = e_x^T P e_x: dV/dt + z^T z - gamma^2 v^T v < 0 for all (e_x, v) != 0
+//                   is this LMI (P L = Y), so gamma bounds the L2 gain from v to e_x, with the
+//                   same P, Y as (51) and E^T P = F C imposed. The fault estimate's own noise
+//                   path (df^/dt = Gamma F v under (49)) is not in it: the paper's Lyapunov
+//                   function (53) has no e_f term to bound it with (its dV/dt (56) has a zero
+//                   e_f block), so the gain certified is that of the state error at a given
+//                   fault estimate.
 // The region LMIs are Chilali and Gahinet's (IEEE TAC 41(3), 1996), written for A_L^T with
 // the same P, which keeps them linear in (P, Y).
 //
@@ -42,7 +55,7 @@ namespace rotorforge::observer {
 struct ObserverLmi {
   lmi::Problem problem;
   lmi::MatrixVar P, Y, F;
-  std::optional<lmi::MatrixVar> t;  // min_gain only
+  std::optional<lmi::MatrixVar> t;  // min_gain: the bound on ||Y||; hinf: gamma^2
 };
 
 // alpha: the decay rate imposed (none when 0); the decay_rate objective varies it.

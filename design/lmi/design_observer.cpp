@@ -65,13 +65,18 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
   // E = [0; 1] satisfies) gives Gamma the same meaning in every design.
   const Eigen::MatrixXd p0 = s.value(m.P);
   const Eigen::MatrixXd ete = p.E.transpose() * p0 * p.E;
+  // The bounded real lemma is not homogeneous (its output term I fixes the scale of P), so an
+  // H-infinity design is kept as solved.
   const double k =
-      1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ete).eigenvalues().maxCoeff();
+      p.objective.kind == ObjectiveKind::hinf
+          ? 1.0
+          : 1.0 / Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(ete).eigenvalues().maxCoeff();
   a.gains.P = k * p0;
   a.gains.Y = k * s.value(m.Y);
   a.gains.F = k * s.value(m.F);
   if (p.objective.kind == ObjectiveKind::decay_rate) a.value = alpha;
   if (m.t) a.value = k * s.value(*m.t)(0, 0);
+  if (p.objective.kind == ObjectiveKind::hinf) a.value = std::sqrt(std::max(0.0, a.value));  // gamma
   a.certificate = certify(p, a.gains, a.value, o.tolerances);
   return a;
 }

@@ -13,9 +13,11 @@ namespace rotorforge::observer {
 
 struct ObserverDesign {
   ObserverProblem problem;
-  // Scaled so that ||E^T P E|| = 1 (see design_observer.cpp), as the paper's P = I is.
+  // Scaled so that ||E^T P E|| = 1 (see design_observer.cpp), as the paper's P = I is; an
+  // hinf design as solved (the bounded real lemma fixes the scale).
   Eigen::MatrixXd P, Y, F, L;
-  // decay_rate: the alpha certified; min_gain: the bound t on ||Y||; feasibility: 0.
+  // decay_rate: the alpha certified; min_gain: the bound t on ||Y||; hinf: the L2 gain gamma
+  // from measurement noise to e_x (design_lmis.hpp); feasibility: 0.
   double objective_value = 0.0;
   double solve_seconds = 0.0;  // every LMI solve together (bisection included)
   int solver_calls = 0;

@@ -78,7 +78,7 @@ void objective_from_json(const json& j, const std::string& file, CheckInput& in)
   const auto k = objective_from_name(kind);
   if (!k)
     throw InputError(file, 0, "objective.kind",
-                     "'" + kind + "' is not feasibility, decay_rate or min_gain");
+                     "'" + kind + "' is not feasibility, decay_rate, min_gain or hinf");
   Objective& o = in.problem.objective;
   o = Objective{};
   o.kind = *k;

@@ -12,6 +12,8 @@ std::string objective_name(ObjectiveKind kind) {
       return "decay_rate";
     case ObjectiveKind::min_gain:
       return "min_gain";
+    case ObjectiveKind::hinf:
+      return "hinf";
   }
   return "unknown";
 }
@@ -24,7 +26,7 @@ std::optional<Law> law_from_name(const std::string& name) {
 
 std::optional<ObjectiveKind> objective_from_name(const std::string& name) {
   for (ObjectiveKind k :
-       {ObjectiveKind::feasibility, ObjectiveKind::decay_rate, ObjectiveKind::min_gain})
+       {ObjectiveKind::feasibility, ObjectiveKind::decay_rate, ObjectiveKind::min_gain, ObjectiveKind::hinf})
     if (objective_name(k) == name) return k;
   return std::nullopt;
 }

@@ -22,6 +22,8 @@ enum class ObjectiveKind {
   feasibility,  // any solution of the law's LMI
   decay_rate,   // He(P A - Y C) + 2 alpha P < 0: error decays at least like exp(-alpha t)
   min_gain,     // minimise t with ||Y|| <= t, i.e. [[t I, Y], [Y^T, t I]] >= 0
+  hinf,         // minimise the L2 gain g from measurement noise to e_x (bounded real lemma,
+                // design_lmis.hpp), subject to (51)
 };
 
 // Chilali-Gahinet LMI regions for eig(A - L C); each part is optional.

@@ -234,7 +234,7 @@ void read_objective(const BlockReader& r, const std::string& file, ObserverProbl
   if (r.has("objective")) {
     const std::string name = r.text("objective");
     const auto k = objective_from_name(name);
-    if (!k) r.fail("objective", "'" + name + "' is not feasibility, decay_rate or min_gain");
+    if (!k) r.fail("objective", "'" + name + "' is not feasibility, decay_rate, min_gain or hinf");
     o.kind = *k;
   }
   if (r.has("decay_rate")) {
@@ -285,9 +285,10 @@ const std::vector<SpecKey>& observer_spec_keys() {
        "integral weight of the fast law df^/dt = -Gamma F (de_y/dt + sigma e_y)"},
       {"law", "adaptive or fast", "adaptive", "-",
        "fault law: (49) for constant faults, or the fast proportional-integral law"},
-      {"objective", "feasibility, decay_rate or min_gain", "decay_rate", "-",
-       "what the LMI design optimises: any solution, the largest decay rate inside the disk, or "
-       "the smallest norm of Y"},
+      {"objective", "feasibility, decay_rate, min_gain or hinf", "decay_rate", "-",
+       "what the LMI design optimises: any solution, the largest decay rate inside the disk, "
+       "the smallest norm of Y, or the smallest L2 gain from measurement noise to the state "
+       "estimation error (bounded real lemma)"},
       {"decay_rate", "number", fmt(kDefaultDecayRate), "1/s",
        "least decay rate alpha of the estimation error (He(P A - Y C) + 2 alpha P < 0); imposed by "
        "every objective when > 0"},

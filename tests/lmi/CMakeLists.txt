@@ -8,6 +8,7 @@ add_executable(rotorforge_lmi_tests
   observer_yaml_test.cpp
   lmi_command_test.cpp
   discrete_certificate_test.cpp
+  hinf_certificate_test.cpp
   ${PROJECT_SOURCE_DIR}/design/cli/lmi_command.cpp
   ${PROJECT_SOURCE_DIR}/design/cli/lmi_heartbeat.cpp
 )
