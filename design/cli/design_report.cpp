@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "design/cli/observer_selection_report.hpp"
 #include "design/cli/rotor_fault_report.hpp"
 #include "design/common/setting_names.hpp"
 #include "design/lmi/builtin_models.hpp"
@@ -175,6 +176,7 @@ std::string design_report_markdown(const DesignReport& r) {
   vehicle_section(o, s);
   if (!r.plausibility.empty()) o << "### Plausibility\n\n```\n" << r.plausibility << "```\n\n";
   if (r.observer) observer_section(o, *r.observer);
+  if (r.selection) o << observer_selection_markdown(*r.selection, r.selection_plot);
   if (r.tuning) tuning_section(o, *r.tuning, r.convergence_plot);
   if (r.laws && r.laws->results.size() > 1) law_section(o, *r.laws);
   else o << "## Tuning\n\nSkipped (`--no-tune`): the spec's gains are the design's.\n\n";
@@ -209,7 +211,9 @@ std::string design_report_markdown(const DesignReport& r) {
            "functions.\n\n";
   }
   if (!v.faults.empty()) {
-    o << "### Fault estimation (Section V.B)\n\n| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
+    o << "### Fault estimation (Section V.B)\n\nThe shipped law flies the design's observer (design.json); the other law "
+         "the spec's observer block as given. The `-noisy` runs add the spec's observer.measurement_noise to y.\n\n"
+         "| scenario | law | RMS f - f_hat (t >= 10 s) | max | RMS altitude error [m] | "
          "settling times [s] |\n| --- | --- | ---: | ---: | ---: | --- |\n";
     for (const FaultEstimationRow& f : v.faults) {
       std::string st;

@@ -109,9 +109,11 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
 
   v.chattering = chattering_against_sign(spec_for(runs::ControllerKind::kBsmc), v.rows);
 
-  // Fault estimation, both laws, on the linear take-off model (Figs. 9-10).
+  // Fault estimation, both laws, on the linear take-off model (Figs. 9-10), noise-free and with
+  // the spec's measurement noise on the observer's y.
   if (observer) {
-    for (const char* name : {"takeoff-step-fault", "takeoff-sine-fault"}) {
+    for (const char* name :
+         {"takeoff-step-fault", "takeoff-sine-fault", "takeoff-step-fault-noisy", "takeoff-sine-fault-noisy"}) {
       const sim::Scenario* sc = sim::find_scenario(final_spec.scenarios, name);
       if (!sc) continue;
       std::vector<report::TraceFile> traces;
@@ -119,7 +121,11 @@ Verification verify_design(const spec::Spec& final_spec, const std::string& desi
         runs::RunOptions ro;
         const std::string csv = std::string(name) + "_" + law + ".csv";
         ro.trace_file = trace_path(plot_dir, csv);
-        const sim::SimulationResult r = run_with_observer(final_spec, *sc, ro, law);
+        // The shipped observer for its own law (the design's, selected or as given); the
+        // other law as the spec's observer block designs it.
+        const bool shipped_law = (observer->law == FaultLaw::kFast) == (std::string(law) == "fast");
+        const sim::SimulationResult r =
+            run_with_observer(final_spec, *sc, ro, shipped_law ? "" : law, shipped_law ? observer : nullptr);
         FaultEstimationRow row{name, law, r.metrics.fault_rms_error, r.metrics.fault_max_error,
                                r.metrics.rms_altitude_error, r.metrics.fault_settling_times};
         v.faults.push_back(row);

@@ -22,6 +22,8 @@ enum class ObjectiveKind {
   feasibility,  // any solution of the law's LMI
   decay_rate,   // He(P A - Y C) + 2 alpha P < 0: error decays at least like exp(-alpha t)
   min_gain,     // minimise t with ||Y|| <= t, i.e. [[t I, Y], [Y^T, t I]] >= 0
+  hinf,         // minimise the L2 gain g from measurement noise to e_x (bounded real lemma,
+                // design_lmis.hpp), subject to (51)
 };
 
 // Chilali-Gahinet LMI regions for eig(A - L C); each part is optional.
@@ -55,6 +57,15 @@ struct ObserverProblem {
   // exact discretisation); > 0: the certificate covers that discrete system as well
   // (discrete_certificate.hpp). 0: the continuous conditions only.
   double sample_period = 0.0;
+  // What the observer's measurements y carry (the `-noisy` scenarios, the simulated selection
+  // of observer_selection.hpp): one standard deviation per output [units of y], band-limited
+  // like scenario III's noise (design/sim/noise.hpp, held for noise_sample_time). The LMIs and
+  // the certificate do not depend on it.
+  Eigen::VectorXd measurement_noise;
+  double noise_sample_time = 0.01;  // [s]
+  // How `rotorforge design` sets Gamma and the decay rate: by simulated estimation cost
+  // (design/observer/observer_selection.hpp), or as given (false: selection: none).
+  bool select_by_simulation = true;
 };
 
 std::string law_name(Law law);

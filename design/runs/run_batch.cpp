@@ -52,7 +52,8 @@ std::vector<sim::Metrics> run_scenario_batch(const spec::Spec& spec, const std::
     std::vector<ObservedController> ctrls;
     ctrls.reserve(n);
     for (std::size_t l = 0; l < n; ++l) {
-      ctrls.emplace_back(configs[l], *options[l].observer, scenarios[l].fault_compensation);
+      ctrls.emplace_back(configs[l], *options[l].observer, scenarios[l].fault_compensation,
+                         scenarios[l].observer_noise);
       if (!ctrls.back().configured())
         throw InputError(spec.file, spec.observer_line, "observer", "the designed observer could not be configured");
     }

@@ -112,6 +112,16 @@ std::vector<Scenario> make_builtins() {
     s.fault_compensation = true;
     v.push_back(s);
   }
+  // Noisy variants: the observer reads y with the spec's observer.measurement_noise (the plain
+  // scenarios stay noise-free).
+  for (const char* base : {"takeoff-step-fault", "takeoff-sine-fault", "climb-step-fault", "climb-sine-fault",
+                           "takeoff-step-fault-ftc", "takeoff-sine-fault-ftc"}) {
+    Scenario s = *find_scenario(v, base);
+    s.name += "-noisy";
+    s.description += "; the observer's measurements carry the spec's observer.measurement_noise";
+    s.observer_noise = true;
+    v.push_back(s);
+  }
   // All-rotor faults: rotor 1 loses 20 % / 40 % of its effectiveness at t = 5 s during the
   // helix; the all-rotor observer estimates the faults on U1..U4, and the -ftc variants
   // subtract them.

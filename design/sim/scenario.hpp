@@ -47,6 +47,9 @@ struct Scenario {
   // With a rotor loss the controller flies with the all-rotor fault observer
   // (design/runs/rotor_fault_controller.hpp), compensating when fault_compensation is set.
   RotorLoss rotor_loss;
+  // The observer reads its measurements with the spec's observer.measurement_noise (the
+  // "-noisy" variants; design/runs/observed_controller.hpp).
+  bool observer_noise = false;
   // A scenario that needs a particular plant model (the linear take-off of Section V.B)
   // names it here; otherwise the spec's or the command line's plant is flown.
   std::optional<model::PlantModel> plant;
@@ -60,7 +63,9 @@ struct Scenario {
 // The built-in scenarios, by name: paper-I, paper-I-offset, paper-II, paper-II-filtered,
 // paper-III; takeoff-step-fault, takeoff-sine-fault (the linear take-off model (58)-(60));
 // climb-step-fault, climb-sine-fault (the same faults on the full plant); and the "-ftc"
-// variants of the four fault scenarios, which subtract the observer's estimate in U4;
+// variants of the four fault scenarios, which subtract the observer's estimate in U4; the
+// "-noisy" variants of the four plain fault scenarios and of the two take-off "-ftc" ones,
+// whose observer reads its measurements with the spec's observer.measurement_noise;
 // helix-rotor1-loss-20 and -40 and their -ftc variants (rotor 1 loses 20 % / 40 % at 5 s);
 // then the missions takeoff-hover-land, waypoint-square and figure8 (builtin_missions.hpp).
 const std::vector<Scenario>& builtin_scenarios();
