@@ -3,15 +3,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "design/report/number_text.hpp"
+
 namespace rotorforge::cli {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.4g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(double v, const char* f = "%.4g") { return report::number_text(v, f); }
 
 std::string distribution_text(const nlohmann::ordered_json& d) {
   const std::string kind = d["distribution"].get<std::string>();

@@ -14,17 +14,13 @@
 #include "design/lmi/builtin_models.hpp"
 #include "design/common/text_checks.hpp"
 #include "design/report/metrics_table.hpp"
+#include "design/report/number_text.hpp"
 
 namespace rotorforge::cli {
 
 namespace {
 
-std::string num(double v, const char* fmt = "%.4g") {
-  if (!std::isfinite(v)) return "not measured";  // never "nan" in a table
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
+std::string num(double v, const char* fmt = "%.4g") { return report::number_text(v, fmt); }
 
 std::string matrix(const Eigen::MatrixXd& m) {
   std::string s = "[";

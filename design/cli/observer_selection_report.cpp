@@ -5,16 +5,13 @@
 #include <sstream>
 
 #include "design/report/gnuplot.hpp"
+#include "design/report/number_text.hpp"
 
 namespace rotorforge::cli {
 
 namespace {
 
-std::string num(double v, const char* f = "%.4g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string num(double v, const char* f = "%.4g") { return report::number_text(v, f); }
 
 std::string noise_text(const Eigen::VectorXd& n) {
   std::string s;

@@ -4,16 +4,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "design/report/number_text.hpp"
+
 namespace rotorforge::cli {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.4g") {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(double v, const char* f = "%.4g") { return report::number_text(v, f, "-"); }
 
 const sim::Metrics* intact_run(const std::vector<sim::Metrics>& rows, const sim::Metrics& m) {
   for (const sim::Metrics& r : rows)

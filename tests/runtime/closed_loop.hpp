@@ -29,6 +29,23 @@ ControllerConfig<T> paper_config(T sample_period = T(0.001)) {
   return c;
 }
 
+// The built-in spec's kind of setting (docs/tuning.md): the attitude error on the raw desired
+// angle, the tilt from the measured yaw, saturation switching and the pole-placement gains
+// for Table 1's vehicle (c = eta = [12.5, 12.5, 5.5], k = 0.05, rho = 2.1).
+inline ControllerConfig<double> builtin_kind_config() {
+  ControllerConfig<double> c = paper_config<double>();
+  c.switching = Switching::kSaturation;
+  c.desired_angle_raw = true;
+  c.tilt_from_measured_yaw = true;
+  for (int i = 0; i < 3; ++i) {
+    c.gains.c[i] = c.gains.eta[i] = i < 2 ? 12.5 : 5.5;
+    c.gains.k[i] = 0.05;
+  }
+  c.gains.boundary_layer = 0.021;
+  for (double& r : c.gains.rho) r = 2.1;
+  return c;
+}
+
 // The RMS tracking error a command filter of natural frequency wn leaves on the paper's helix
 // (derived in controller_tracking_test.cpp): its lag 2 zeta / wn on the 1 m/s^2 centripetal
 // acceleration seen from the yawing frame (RMS sqrt(9/8)), through the position-error dynamics

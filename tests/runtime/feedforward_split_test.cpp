@@ -21,26 +21,13 @@ using testing::Actuation;
 using testing::TrackingResult;
 using testing::fly_paper_reference;
 using testing::lag_error_estimate;
-using testing::paper_config;
 
 // The setting the split is made for (the built-in spec's start gains, docs/tuning.md): the
 // attitude error on the raw desired angle, the tilt from the measured yaw, the pole-placement
 // gains for Table 1's vehicle. The slow filter is then in the derivatives only; on the
 // filtered angle (the paper's default here) a 3 rad/s lag inside the 2.3 rad/s position loop
 // would be unstable.
-ControllerConfig<double> split_setting() {
-  ControllerConfig<double> c = paper_config<double>();
-  c.switching = Switching::kSaturation;
-  c.desired_angle_raw = true;
-  c.tilt_from_measured_yaw = true;
-  for (int i = 0; i < 3; ++i) {
-    c.gains.c[i] = c.gains.eta[i] = i < 2 ? 12.5 : 5.5;
-    c.gains.k[i] = 0.05;
-  }
-  c.gains.boundary_layer = 0.021;
-  for (double& r : c.gains.rho) r = 2.1;
-  return c;
-}
+ControllerConfig<double> split_setting() { return testing::builtin_kind_config(); }
 
 TEST(FeedforwardSplit, TracksWithinTheFastFiltersLagWhereOneSlowFilterCannot) {
   // GIVEN a slow command filter (3 rad/s, the kind that keeps disturbances out of the torque)

@@ -21,22 +21,12 @@ namespace {
 using testing::Actuation;
 using testing::TrackingResult;
 using testing::fly_paper_reference;
-using testing::paper_config;
 
 // The built-in spec's kind of setting (raw desired angle, tilt from the measured yaw, the
 // feedforward split) with integral action on every axis.
 ControllerConfig<double> integral_setting() {
-  ControllerConfig<double> c = paper_config<double>();
-  c.switching = Switching::kSaturation;
-  c.desired_angle_raw = true;
-  c.tilt_from_measured_yaw = true;
-  for (int i = 0; i < 3; ++i) {
-    c.gains.c[i] = c.gains.eta[i] = i < 2 ? 12.5 : 5.5;
-    c.gains.k[i] = 0.05;
-    c.gains.integral[i] = i < 2 ? 1.0 : 10.0;  // the tuned designs' kind: a strong z integral
-  }
-  c.gains.boundary_layer = 0.021;
-  for (double& r : c.gains.rho) r = 2.1;
+  ControllerConfig<double> c = testing::builtin_kind_config();
+  for (int i = 0; i < 3; ++i) c.gains.integral[i] = i < 2 ? 1.0 : 10.0;  // the tuned designs' kind: a strong z integral
   c.gains.filter_frequency = 3.0;
   c.gains.feedforward_frequency = 50.0;
   c.integral_limit = 1.0;
