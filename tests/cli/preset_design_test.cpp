@@ -35,7 +35,9 @@ tuning:
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string md = testing::read_file(dir.path() / "out" / "report.md");
   EXPECT_NE(md.find("**clipped**"), std::string::npos) << md;
-  if (GetParam() != "paper") EXPECT_NE(md.find("motor lag: **on**"), std::string::npos) << md;
+  if (GetParam() != "paper") {
+    EXPECT_NE(md.find("motor lag: **on**"), std::string::npos) << md;
+  }
   EXPECT_NE(md.find("Vehicle preset `" + GetParam() + "`"), std::string::npos);
 }
 

@@ -116,10 +116,16 @@ TEST_P(Layouts, AllocationPropertiesOnRandomRequests) {
     const Errors mine = errors_of(mixer, u, w), theirs = errors_of(mixer, u, clip);
     const double tol = 1e-9 * (1 + std::fabs(u[0]) + std::fabs(u[1]));
     ASSERT_LE(mine.roll_pitch, theirs.roll_pitch + tol) << "request " << u[0] << " " << u[1] << " " << u[2] << " " << u[3];
-    if (!r.roll_pitch_reduced) ASSERT_LE(mine.roll_pitch, tol);
+    if (!r.roll_pitch_reduced) {
+      ASSERT_LE(mine.roll_pitch, tol);
+    }
     // 4. Thrust is kept whenever roll, pitch and thrust fit without yaw; yaw is given up first.
-    if (!r.thrust_adjusted) ASSERT_LE(mine.thrust, 1e-9 * (1 + std::fabs(u[3])));
-    if (!r.roll_pitch_reduced && !r.thrust_adjusted) EXPECT_TRUE(r.yaw_reduced);
+    if (!r.thrust_adjusted) {
+      ASSERT_LE(mine.thrust, 1e-9 * (1 + std::fabs(u[3])));
+    }
+    if (!r.roll_pitch_reduced && !r.thrust_adjusted) {
+      EXPECT_TRUE(r.yaw_reduced);
+    }
     // 5. No torque request turns into thrust: the delivered thrust is the collective nearest
     //    the request that keeps the delivered roll/pitch with no yaw; one step further along
     //    the collective towards the request breaks a limit.
