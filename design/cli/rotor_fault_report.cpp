@@ -10,8 +10,6 @@ namespace rotorforge::cli {
 
 namespace {
 
-std::string fmt(double v, const char* f = "%.4g") { return report::number_text(v, f, "-"); }
-
 const sim::Metrics* intact_run(const std::vector<sim::Metrics>& rows, const sim::Metrics& m) {
   for (const sim::Metrics& r : rows)
     if (r.scenario == "paper-I" && r.controller == m.controller && r.plant == m.plant) return &r;
@@ -27,7 +25,7 @@ std::string rotor_fault_section(const std::vector<sim::Metrics>& rows) {
     if (!m.input_faults.present) continue;
     if (!any) {
       o << "### All-rotor faults\n\nRotor 1 loses part of its thrust and drag torque at t = "
-        << fmt(m.input_faults.onset) << " s; the all-rotor fault observer (8 states, a fault on each of U1..U3 and "
+        << report::number_text(m.input_faults.onset, "%.4g", "-") << " s; the all-rotor fault observer (8 states, a fault on each of U1..U3 and "
            "on the vertical acceleration, design/lmi/rotor_fault_model.hpp) estimates them and the `-ftc` runs subtract "
            "the estimates. Settling: within 5 % of each channel's largest fault (`-`: the loss does not reach that "
            "channel); RMS position error over the window against paper-I's on the same law and plant. The observer's "
@@ -40,11 +38,11 @@ std::string rotor_fault_section(const std::vector<sim::Metrics>& rows) {
     }
     const sim::Metrics* intact = intact_run(rows, m);
     std::string st;
-    for (double t : m.input_faults.settling_time) st += (st.empty() ? "" : ", ") + fmt(t, "%.3f");
+    for (double t : m.input_faults.settling_time) st += (st.empty() ? "" : ", ") + report::number_text(t, "%.3f", "-");
     const bool measured = m.not_measured.empty();
     o << "| " << m.scenario << " | " << m.controller << " | " << m.plant << " | "
-      << (measured ? fmt(m.rms_position_error) : "not measured") << " | "
-      << (intact && measured && intact->not_measured.empty() ? fmt(m.rms_position_error / intact->rms_position_error, "%.2f")
+      << (measured ? report::number_text(m.rms_position_error, "%.4g", "-") : "not measured") << " | "
+      << (intact && measured && intact->not_measured.empty() ? report::number_text(m.rms_position_error / intact->rms_position_error, "%.2f", "-")
                                                              : "-")
       << " | " << st << " | " << (m.divergence.diverged ? "yes" : "no") << " |\n";
   }

@@ -8,7 +8,14 @@ target_compile_definitions(cli_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotor
 add_dependencies(cli_tests rotorforge rotorforge_docs)
 target_compile_definitions(cli_tests PRIVATE ROTORFORGE_MAN_PAGE="${ROTORFORGE_MAN_PAGE}"
                                              ROTORFORGE_COMPLETION="${ROTORFORGE_COMPLETION}")
-gtest_discover_tests(cli_tests PROPERTIES TIMEOUT 300)
+# The design tests run `rotorforge design` on the built-in spec (a few evaluations, every
+# verification run, plots and report): 26 s in a Release build, several times that under
+# AddressSanitizer.
+set(ROTORFORGE_CLI_TEST_TIMEOUT 300)
+if(ROTORFORGE_SANITIZE)
+  set(ROTORFORGE_CLI_TEST_TIMEOUT 1200)
+endif()
+gtest_discover_tests(cli_tests PROPERTIES TIMEOUT ${ROTORFORGE_CLI_TEST_TIMEOUT})
 
 # The figure scripts and the HTML report, as a library.
 add_executable(report_tests report_unit_test.cpp)
