@@ -48,16 +48,18 @@ class RotorFaultController {
     if (cmd.status & kStatusRotorSaturated) mixer_.to_inputs(cmd.rotor_speed_squared, u);
     else for (int i = 0; i < 4; ++i) u[i] = cmd.u[i];
     const double varpi = mixer_.gyro_speed(cmd.rotor_speed_squared);
+    // The known part of each channel: the runtime's drift of (9) (the attitude laws cancel the
+    // same terms) without its rate damping, which the model's A holds.
+    double f[3];
+    attitude_drift(model_, x, varpi, f);
     const double* a = model_.a;
     const double y[8] = {x[kPhi], x[kDPhi], x[kTheta], x[kDTheta], x[kPsi], x[kDPsi], x[kZ], x[kDZ]};
-    const double known[4] = {
-        u[0] + a[1] * x[kDTheta] * x[kDPsi] - a[2] * varpi * x[kDTheta],
-        u[1] + a[4] * x[kDPhi] * x[kDPsi] + a[5] * varpi * x[kDPhi],
-        u[2] + a[7] * x[kDPhi] * x[kDTheta],
-        std::cos(x[kPhi]) * std::cos(x[kTheta]) * u[3] - model_.gravity};
+    const double known[4] = {u[0] + f[0] + a[3] * x[kDPhi], u[1] + f[1] + a[6] * x[kDTheta],
+                             u[2] + f[2] + a[8] * x[kDPsi],
+                             std::cos(x[kPhi]) * std::cos(x[kTheta]) * u[3] - model_.gravity};
     observer_.update(y, known);
-    const double* f = observer_.fault_estimate();
-    for (int i = 0; i < 4; ++i) estimate_[i] = f[i];
+    const double* f_hat = observer_.fault_estimate();
+    for (int i = 0; i < 4; ++i) estimate_[i] = f_hat[i];
     return cmd;
   }
   // The estimates of the additive faults on U1..U3 and of the vertical acceleration fault.
