@@ -121,11 +121,26 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   if (block.contains("selection")) {
     const std::string sp = JsonFields::child(path, "selection");
     const Json& sel = in.object(block, "selection", path);
-    in.only(sel, {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "measurement_noise",
+    in.only(sel, {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "step_settling_time",
+                  "sine_rms_error", "sine_frequency", "requirements", "requirements_met", "measurement_noise",
                   "candidates", "certified_candidates", "seconds"},
             sp);
     for (const char* k : {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "seconds"})
       if (!(in.number(sel, k, sp) >= 0.0)) in.fail(JsonFields::child(sp, k), "must be >= 0");
+    // The requirement figures (observer.requirements); step_settling_time is null when a step
+    // never settles.
+    for (const char* k : {"step_settling_time", "sine_rms_error", "sine_frequency"})
+      if (sel.contains(k) && !(k == std::string("step_settling_time") && sel[k].is_null()) &&
+          !(in.number(sel, k, sp) >= 0.0))
+        in.fail(JsonFields::child(sp, k), "must be >= 0");
+    if (sel.contains("requirements")) {
+      const std::string rp = JsonFields::child(sp, "requirements");
+      const Json& req = in.object(sel, "requirements", sp);
+      in.only(req, {"step_settling_time", "sine_rms_error"}, rp);
+      for (const char* k : {"step_settling_time", "sine_rms_error"})
+        if (req.contains(k) && !(in.number(req, k, rp) > 0.0)) in.fail(JsonFields::child(rp, k), "must be > 0");
+      in.boolean(sel, "requirements_met", sp);
+    }
     in.numbers(sel, "measurement_noise", sp, static_cast<std::size_t>(p));
     for (const char* k : {"candidates", "certified_candidates"})
       if (in.integer(sel, k, sp) < 0) in.fail(JsonFields::child(sp, k), "must be >= 0");

@@ -68,6 +68,9 @@ tuning:
 
 observer:                             # Section IV, take-off fault estimation
   model: takeoff                      # (58)-(60) with ERRATA item 12; takeoff-printed for (59) as printed
+  requirements:                       # what the designed observer must do without noise (Figs. 9, 10);
+    step_settling_time: 1.0           # s, each fault step within 5 %; the design meets both at the
+    sine_rms_error: 0.005             # least cost under measurement_noise (docs/observer.md)
 
 codegen:
   namespace: paper_bsmc

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -116,6 +117,13 @@ void register_design(CLI::App& app, GlobalOptions& g) {
                       selection->candidates.size(), selection->seconds, selection->best().gamma,
                       selection->best().decay_rate, selection->best().noise_free_error, selection->best().noisy_error);
         say(buf);
+        if (!selection->requirements_met)
+          // Not an error: the design is certified and the least cost; but it does not do what
+          // the spec asked of it, which the user must hear (report.md says it too).
+          std::fprintf(stderr,
+                       "rotorforge design: warning: no certified observer candidate meets observer.requirements; "
+                       "the least-cost one was chosen (slowest step %.3g s, sine RMS error %.3g): see report.md\n",
+                       selection->best().step_settling_time, selection->best().sine_error);
       } else {
         LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
         obs = observer::design_observer(problem, beat.options());

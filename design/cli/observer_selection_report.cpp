@@ -1,5 +1,7 @@
 #include "design/cli/observer_selection_report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -18,16 +20,30 @@ std::string noise_text(const Eigen::VectorXd& n) {
   return "[" + s + "]";
 }
 
+std::string settling_text(double t) { return std::isfinite(t) ? report::number_text(t) : "never"; }
+
+std::string requirement_text(const observer::EstimationRequirements& r) {
+  std::string s;
+  if (r.step_settling_time) s += "every step settles within " + report::number_text(*r.step_settling_time) + " s";
+  if (r.sine_rms_error)
+    s += (s.empty() ? "" : ", ") + std::string("RMS error <= ") + report::number_text(*r.sine_rms_error) +
+         " on 1.5 sin(" + report::number_text(r.sine_frequency) + " t) over t >= 10 s";
+  return s;
+}
+
 }  // namespace
 
 std::string plot_observer_selection(const std::string& dir, const observer::ObserverSelection& s) {
   {
     std::ofstream csv(dir + "/observer_selection.csv");
-    csv << "gamma,decay_rate,certified,noisy_rms_error,noise_free_rms_error,noise_rms_error\n";
+    csv << "gamma,decay_rate,certified,noisy_rms_error,noise_free_rms_error,noise_rms_error,step_settling_time,"
+           "sine_rms_error,meets_requirements\n";
     for (const observer::SelectionCandidate& c : s.candidates)
       csv << report::number_text(c.gamma, "%.17g", "nan") << "," << report::number_text(c.decay_rate, "%.17g", "nan") << "," << (c.certified ? 1 : 0) << ","
           << report::number_text(c.noisy_error, "%.17g", "nan") << "," << report::number_text(c.noise_free_error, "%.17g", "nan") << ","
-          << report::number_text(c.noise_error, "%.17g", "nan") << "\n";
+          << report::number_text(c.noise_error, "%.17g", "nan") << ","
+          << (std::isinf(c.step_settling_time) ? std::string("inf") : report::number_text(c.step_settling_time, "%.17g", "nan"))
+          << "," << report::number_text(c.sine_error, "%.17g", "nan") << "," << (c.meets_requirements ? 1 : 0) << "\n";
   }
   if (!report::gnuplot_available()) return "";
   const observer::SelectionCandidate& b = s.best();
@@ -63,15 +79,56 @@ std::string observer_selection_markdown(const observer::ObserverSelection& s, co
     << " s.\n\n| chosen | value |\n| --- | ---: |\n| Gamma | " << report::number_text(b.gamma) << " |\n| decay rate alpha [1/s] | "
     << report::number_text(b.decay_rate) << " |\n| RMS error, noise-free [m/s^2] | " << report::number_text(b.noise_free_error)
     << " |\n| RMS error, with the spec's noise [m/s^2] | " << report::number_text(b.noisy_error)
-    << " |\n| RMS error of the noise alone [m/s^2] | " << report::number_text(b.noise_error) << " |\n\n"
-    << "| Gamma | noise-free | noise alone | with noise |\n| ---: | ---: | ---: | ---: |\n";
+    << " |\n| RMS error of the noise alone [m/s^2] | " << report::number_text(b.noise_error)
+    << " |\n| slowest step to settle (5 %), noise-free [s] | " << settling_text(b.step_settling_time)
+    << " |\n| RMS error on 1.5 sin(" << report::number_text(s.requirements.sine_frequency) << " t), t >= 10 s, noise-free [m/s^2] | "
+    << report::number_text(b.sine_error) << " |\n\n";
+  if (s.requirements.any()) {
+    std::size_t meeting = 0;
+    for (const observer::SelectionCandidate& c : s.candidates) meeting += c.meets_requirements ? 1 : 0;
+    o << "Requirements (observer.requirements, judged noise-free): " << requirement_text(s.requirements) << ". "
+      << meeting << " certified candidates meet them; ";
+    if (s.requirements_met)
+      o << "the chosen one has the least cost with noise among those (without the requirements the least cost of all "
+           "would be chosen: see the table).\n\n";
+    else
+      o << "**none does**, so the least cost of all was chosen and the requirements are **not met** by this design.\n\n";
+  }
+  o << "Candidates at the chosen decay rate (RMS errors in m/s^2; settling and sine error noise-free):\n\n"
+    << "| Gamma | noise-free | noise alone | with noise | slowest step [s] | sine error |"
+    << (s.requirements.any() ? " meets |\n| ---: | ---: | ---: | ---: | ---: | ---: | --- |\n"
+                             : "\n| ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (const observer::SelectionCandidate& c : s.candidates) {
     if (c.decay_rate != b.decay_rate) continue;
     const bool chosen = &c == &b;
-    o << "| " << (chosen ? "**" + report::number_text(c.gamma) + "**" : report::number_text(c.gamma)) << " | "
-      << (c.certified ? report::number_text(c.noise_free_error) + " | " + report::number_text(c.noise_error) + " | " + report::number_text(c.noisy_error)
-                      : "not certified: " + c.rejected + " | | ")
-      << " |\n";
+    o << "| " << (chosen ? "**" + report::number_text(c.gamma) + "**" : report::number_text(c.gamma)) << " | ";
+    if (c.certified)
+      o << report::number_text(c.noise_free_error) << " | " << report::number_text(c.noise_error) << " | "
+        << report::number_text(c.noisy_error) << " | " << settling_text(c.step_settling_time) << " | "
+        << report::number_text(c.sine_error) << " |" << (s.requirements.any() ? (c.meets_requirements ? " yes |" : " no |") : "");
+    else
+      o << "not certified: " << c.rejected << " | | | | |" << (s.requirements.any() ? " |" : "");
+    o << "\n";
+  }
+  if (s.requirements.any()) {
+    // The other decay rates hold the candidates that met the requirements when the chosen
+    // rate's row does not show why the choice moved.
+    o << "\nEvery decay rate, the least cost with noise among the candidates that meet the requirements:\n\n"
+      << "| decay rate [1/s] | Gamma | with noise | slowest step [s] | sine error |\n| ---: | ---: | ---: | ---: | ---: |\n";
+    std::vector<double> rates;
+    for (const observer::SelectionCandidate& c : s.candidates)
+      if (std::find(rates.begin(), rates.end(), c.decay_rate) == rates.end()) rates.push_back(c.decay_rate);
+    for (const double a : rates) {
+      const observer::SelectionCandidate* best = nullptr;
+      for (const observer::SelectionCandidate& c : s.candidates)
+        if (c.decay_rate == a && c.meets_requirements && (!best || c.noisy_error < best->noisy_error)) best = &c;
+      o << "| " << report::number_text(a) << " | ";
+      if (best)
+        o << report::number_text(best->gamma) << " | " << report::number_text(best->noisy_error) << " | "
+          << settling_text(best->step_settling_time) << " | " << report::number_text(best->sine_error) << " |\n";
+      else
+        o << "none meets them | | | |\n";
+    }
   }
   o << "\n";
   if (!plot.empty()) o << "![observer selection](" << plot << ")\n\n";

@@ -46,6 +46,18 @@ struct Objective {
   PoleRegion region;
 };
 
+// What the design's observer selection must meet (observer.requirements), judged without
+// measurement noise by the definitions of the fault scenarios' metrics (design/sim/metrics.hpp)
+// on the selection's own runs; unset: no requirement. The selection then minimises the noisy
+// cost among the candidates that meet them (design/observer/observer_selection.hpp).
+struct EstimationRequirements {
+  std::optional<double> step_settling_time;  // [s], every step of Fig. 9's schedule, 5 % band
+  std::optional<double> sine_rms_error;      // RMS of f^ - f over t >= 10 s on 1.5 sin(w t) [units of f]
+  double sine_frequency = 1.0;               // w [rad/s] (Fig. 10: 1)
+
+  bool any() const { return step_settling_time.has_value() || sine_rms_error.has_value(); }
+};
+
 struct ObserverProblem {
   std::string model = "custom";  // takeoff | takeoff-printed | custom
   Eigen::MatrixXd A, B, C, E;    // n x n, n x m, p x n, n x r
@@ -66,6 +78,7 @@ struct ObserverProblem {
   // How `rotorforge design` sets Gamma and the decay rate: by simulated estimation cost
   // (design/observer/observer_selection.hpp), or as given (false: selection: none).
   bool select_by_simulation = true;
+  EstimationRequirements requirements;
 };
 
 std::string law_name(Law law);

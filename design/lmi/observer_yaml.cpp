@@ -24,7 +24,8 @@ const std::vector<std::string> kTopKeys = {
     "model",      "A",          "B",         "C",
     "E",          "gamma",      "sigma",     "law",
     "objective",  "decay_rate", "pole_region", "measurement_noise",
-    "noise_sample_time", "selection"};
+    "noise_sample_time", "selection", "requirements"};
+const std::vector<std::string> kRequirementKeys = {"step_settling_time", "sine_rms_error", "sine_frequency"};
 const std::vector<std::string> kRegionKeys = {"disk_center", "disk_radius",
                                               "sector_half_angle_deg"};
 
@@ -195,6 +196,41 @@ void read_noise(const BlockReader& r, ObserverProblem& p) {
   }
 }
 
+// observer.requirements: what the simulated selection must meet (observer_problem.hpp).
+void read_requirements(const BlockReader& r, const std::string& file, ObserverProblem& p) {
+  if (!r.has("requirements")) return;
+  const YAML::Node node = r.get("requirements");
+  if (!node.IsMap())
+    r.fail("requirements", "must be a map with step_settling_time, sine_rms_error, sine_frequency");
+  const BlockReader q(node, file, r.field("requirements."));
+  q.reject_unknown(kRequirementKeys);
+  EstimationRequirements& req = p.requirements;
+  if (q.has("step_settling_time")) {
+    req.step_settling_time = q.number("step_settling_time");
+    if (!(*req.step_settling_time > 0.0)) q.fail("step_settling_time", "must be > 0 s");
+  }
+  if (q.has("sine_rms_error")) {
+    req.sine_rms_error = q.number("sine_rms_error");
+    if (!(*req.sine_rms_error > 0.0)) q.fail("sine_rms_error", "must be > 0");
+  }
+  if (q.has("sine_frequency")) {
+    req.sine_frequency = q.number("sine_frequency");
+    // The selection's runs last 25 s and the error is taken from 10 s on: at least a few
+    // periods of the sine must fall in that window, and a sine far beyond the sample rate
+    // is no fault a 1 kHz observer estimates.
+    if (!(req.sine_frequency >= 0.1 && req.sine_frequency <= 100.0))
+      q.fail("sine_frequency", "must lie in [0.1, 100] rad/s");
+    if (!req.sine_rms_error) q.fail("sine_frequency", "needs sine_rms_error, the requirement it belongs to");
+  }
+  // The selection simulates the take-off observer's sizes (design/observer/estimation_cost.hpp).
+  if (p.A.rows() != 2 || p.B.cols() != 1 || p.C.rows() != 2 || p.E.cols() != 1)
+    r.fail("requirements", "are met by the simulated selection, which simulates the take-off observer's sizes (2 "
+                           "states, 1 input, 2 outputs, 1 fault); this observer has other sizes");
+  if (!p.select_by_simulation)
+    r.fail("requirements", "are met by the simulated selection, which this block turns off (selection: none, or "
+                           "gamma, decay_rate, objective or pole_region given); set selection: simulated");
+}
+
 void read_gains(const BlockReader& r, ObserverProblem& p) {
   const auto nf = p.E.cols();
   if (r.has("gamma")) {
@@ -306,6 +342,16 @@ const std::vector<SpecKey>& observer_spec_keys() {
        "how rotorforge design sets gamma and decay_rate: chosen on a grid by the simulated "
        "estimation error over steps, a ramp and sines under measurement_noise, every candidate "
        "certified; or none, as given here (lmi and generate always use them as given)"},
+      {"requirements", "map", "none", "-",
+       "what the simulated selection must meet without noise, by the fault scenarios' metrics: "
+       "the candidates that meet them compete on the noisy cost; when none does, the design "
+       "says so and takes the least cost"},
+      {"requirements.step_settling_time", "number", "none", "s",
+       "every step of Fig. 9's schedule settles (the error f^ - f within 5 % of the step) within this time"},
+      {"requirements.sine_rms_error", "number", "none", "units of f",
+       "RMS of f^ - f over t >= 10 s on 1.5 sin(w t), w = sine_frequency"},
+      {"requirements.sine_frequency", "number", "1", "rad/s",
+       "w of the sine requirement, in [0.1, 100] (Fig. 10: 1)"},
       {"pole_region.disk_center", "number", fmt(kDefaultDiskCenter), "rad/s",
        "center of the disk on the real axis"},
       {"pole_region.disk_radius", "number", fmt(kDefaultDiskRadius), "rad/s",
@@ -329,6 +375,7 @@ ObserverProblem observer_problem_from_yaml(const YAML::Node& block, const std::s
   read_gains(r, p);
   read_objective(r, file, p);
   read_noise(r, p);
+  read_requirements(r, file, p);
   return p;
 }
 

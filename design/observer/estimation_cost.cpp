@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "design/sim/metrics.hpp"
 #include "design/sim/noise.hpp"
 #include "runtime/fault_observer.hpp"
 
@@ -26,8 +27,14 @@ bool takeoff_sized(const ObserverProblem& p) {
 
 double estimation_rms(const ObserverProblem& p, const Eigen::MatrixXd& L, const Eigen::MatrixXd& gamma_f,
                       const FaultSignal& fault, const EstimationRun& run) {
+  return estimation_result(p, L, gamma_f, fault, run).rms;
+}
+
+EstimationResult estimation_result(const ObserverProblem& p, const Eigen::MatrixXd& L, const Eigen::MatrixXd& gamma_f,
+                                   const FaultSignal& fault, const EstimationRun& run) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!takeoff_sized(p) || !(p.sample_period > 0.0)) return nan;
+  EstimationResult refused{nan, nan, std::vector<double>(fault.base.step_times().size(), nan)};
+  if (!takeoff_sized(p) || !(p.sample_period > 0.0)) return refused;
   double a[kN * kN], b[kN * kM], c[kP * kN], e[kN * kR], l[kN * kP], gf[kR * kP];
   row_major<kN, kN>(p.A, a);
   row_major<kN, kM>(p.B, b);
@@ -38,7 +45,9 @@ double estimation_rms(const ObserverProblem& p, const Eigen::MatrixXd& L, const 
   FaultObserver<double, kN, kM, kP, kR> obs;
   if (!obs.configure(a, b, c, e, l, gf, p.sigma, p.sample_period,
                      p.law == Law::fast ? FaultLaw::kFast : FaultLaw::kAdaptive))
-    return nan;
+    return refused;
+  // The scenario metrics' accumulator (its window and position figures are unused here).
+  sim::MetricsAccumulator metrics({0.0, run.duration}, fault.base.step_times());
 
   sim::BandLimitedNoise noise(sim::unit_band_limited(p.noise_sample_time, kP, run.seed));
   const Eigen::Matrix2d A = p.A;
@@ -60,13 +69,17 @@ double estimation_rms(const ObserverProblem& p, const Eigen::MatrixXd& L, const 
     for (int i = 0; i < kP; ++i)
       y[i] = yx(i) + (run.noisy && i < p.measurement_noise.size() ? p.measurement_noise(i) * n[i] : 0.0);
     obs.update(y, u);
-    const double err = obs.fault_estimate()[0] - fault.value(t);
+    const double f = fault.value(t), f_hat = obs.fault_estimate()[0];
+    const double err = f_hat - f;
     sum += err * err;
+    metrics.on_fault_sample(t, f, f_hat);
     const Eigen::Vector2d k1 = rhs(x, t), k2 = rhs(x + 0.5 * h * k1, t + 0.5 * h),
                           k3 = rhs(x + 0.5 * h * k2, t + 0.5 * h), k4 = rhs(x + h * k3, t + h);
     x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
   }
-  return std::sqrt(sum / static_cast<double>(steps + 1));
+  sim::Metrics m;
+  metrics.finish(m, model::State{}, Reference<double>{});
+  return {std::sqrt(sum / static_cast<double>(steps + 1)), m.fault_rms_error, m.fault_settling_times};
 }
 
 }  // namespace rotorforge::observer

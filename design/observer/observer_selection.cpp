@@ -1,5 +1,6 @@
 #include "design/observer/observer_selection.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -18,15 +19,27 @@ std::vector<double> default_gammas() {
   return g;
 }
 
-// Root of the mean over the signals of each run's mean square error.
+// Root of the mean over the signals of each run's mean square error. `slowest_step`, when
+// given, gets the latest settling time of any fault with steps (infinity: one never settles).
 double pooled_rms(const ObserverProblem& p, const ObserverDesign& d, const std::vector<FaultSignal>& signals,
-                  const EstimationRun& run) {
+                  const EstimationRun& run, double* slowest_step = nullptr) {
   double sum = 0.0;
+  if (slowest_step) *slowest_step = 0.0;
   for (const FaultSignal& s : signals) {
-    const double e = estimation_rms(p, d.L, d.gamma_f(), s, run);
-    sum += e * e;
+    const EstimationResult e = estimation_result(p, d.L, d.gamma_f(), s, run);
+    sum += e.rms * e.rms;
+    if (slowest_step)
+      for (const double t : e.settling_times)
+        *slowest_step = std::isnan(t) ? std::numeric_limits<double>::infinity() : std::max(*slowest_step, t);
   }
   return std::sqrt(sum / static_cast<double>(signals.size()));
+}
+
+// Whether a certified candidate meets every requirement that is set.
+bool meets(const EstimationRequirements& req, const SelectionCandidate& c) {
+  if (req.step_settling_time && !(c.step_settling_time <= *req.step_settling_time)) return false;
+  if (req.sine_rms_error && !(c.sine_error <= *req.sine_rms_error)) return false;
+  return true;
 }
 
 }  // namespace
@@ -43,10 +56,18 @@ ObserverSelection select_observer(const ObserverProblem& base, const SelectionOp
                                   : options.decay_rates;
   const std::vector<FaultSignal> signals = selection_signals();
   FaultSignal no_fault{"none", sim::FaultSpec{}};
+  // The requirement's sine: Fig. 10's amplitude at the requirement's frequency.
+  FaultSignal requirement_sine{"sine", sim::FaultSpec::paper_sine()};
+  requirement_sine.base.frequency = base.requirements.sine_frequency;
 
   ObserverSelection sel;
+  sel.requirements = base.requirements;
   for (const FaultSignal& s : signals) sel.signals.push_back(s.name);
-  double best_cost = std::numeric_limits<double>::infinity();
+  // The least cost among the candidates that meet the requirements, and among all (the
+  // fallback when none meets them).
+  double best_cost = std::numeric_limits<double>::infinity(), best_any = best_cost;
+  std::size_t chosen_any = 0;
+  std::optional<ObserverDesign> design_any;
   std::vector<ObserverDesign> designs;
   for (const double alpha : alphas) {
     ObserverProblem p = base;
@@ -86,9 +107,16 @@ ObserverSelection select_observer(const ObserverProblem& base, const SelectionOp
       }
       EstimationRun noisy{options.duration, true, options.seed}, clean{options.duration, false, options.seed};
       c.noisy_error = pooled_rms(d.problem, d, signals, noisy);
-      c.noise_free_error = pooled_rms(d.problem, d, signals, clean);
+      c.noise_free_error = pooled_rms(d.problem, d, signals, clean, &c.step_settling_time);
       c.noise_error = estimation_rms(d.problem, d.L, d.gamma_f(), no_fault, noisy);
-      if (c.noisy_error < best_cost) {
+      c.sine_error = estimation_result(d.problem, d.L, d.gamma_f(), requirement_sine, clean).rms_from;
+      c.meets_requirements = meets(base.requirements, c);
+      if (c.noisy_error < best_any) {
+        best_any = c.noisy_error;
+        chosen_any = sel.candidates.size();
+        design_any = d;
+      }
+      if (c.meets_requirements && c.noisy_error < best_cost) {
         best_cost = c.noisy_error;
         sel.chosen = sel.candidates.size();
         sel.design = d;
@@ -96,7 +124,12 @@ ObserverSelection select_observer(const ObserverProblem& base, const SelectionOp
       sel.candidates.push_back(c);
     }
   }
-  if (!std::isfinite(best_cost))
+  sel.requirements_met = std::isfinite(best_cost);
+  if (!sel.requirements_met && design_any) {
+    sel.chosen = chosen_any;
+    sel.design = *design_any;
+  }
+  if (!design_any)
     throw NoSolution("lmi", "no (Gamma, decay rate) candidate of the observer selection has a certified design" +
                                 (sel.candidates.empty() ? std::string() : ": " + sel.candidates.front().rejected));
   sel.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

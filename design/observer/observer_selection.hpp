@@ -38,6 +38,12 @@ struct SelectionCandidate {
   double noisy_error = 0.0;       // with the measurement noise: the cost
   double noise_free_error = 0.0;  // without it
   double noise_error = 0.0;       // with the noise and no fault: what the noise alone makes
+  // The figures of observer.requirements, noise-free (EstimationResult's definitions): the
+  // slowest step of Fig. 9's schedule to settle (infinity when one never does) and the RMS
+  // error over t >= 10 s on 1.5 sin(w t) at the requirement's w.
+  double step_settling_time = 0.0;  // [s]
+  double sine_error = 0.0;
+  bool meets_requirements = false;  // certified and every requirement met (true when none is set)
 };
 
 struct ObserverSelection {
@@ -45,6 +51,10 @@ struct ObserverSelection {
   std::vector<SelectionCandidate> candidates;
   std::size_t chosen = 0;  // index into candidates
   std::vector<std::string> signals;
+  EstimationRequirements requirements;  // the problem's (observer.requirements)
+  // Some certified candidate met every requirement, and the chosen one is the least cost of
+  // those; false: none did, and the chosen one is the least cost of all (the design warns).
+  bool requirements_met = true;
   double seconds = 0.0;  // wall time of the whole selection
   const SelectionCandidate& best() const { return candidates[chosen]; }
 };
@@ -53,7 +63,8 @@ struct ObserverSelection {
 // sample period, measurement noise and damping sector are kept; Gamma and the decay rate
 // alpha are chosen, the objective becomes `feasibility` at alpha and the pole disk follows
 // alpha (center -2 alpha, radius alpha: the poles of A - L C within [alpha, 3 alpha] of the
-// imaginary axis). Throws InputError for a
+// imaginary axis). With observer.requirements the candidates that meet them compete; when
+// none does, the least cost of all is chosen and requirements_met is false. Throws InputError for a
 // problem of other sizes and NoSolution("lmi", ...) when no candidate is certified.
 ObserverSelection select_observer(const ObserverProblem& base, const SelectionOptions& options = {});
 

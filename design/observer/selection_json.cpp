@@ -1,5 +1,7 @@
 #include "design/observer/selection_json.hpp"
 
+#include <cmath>
+
 namespace rotorforge::observer {
 
 nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
@@ -9,6 +11,19 @@ nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
   j["decay_rate"] = b.decay_rate;
   j["noise_free_rms_error"] = b.noise_free_error;
   j["noisy_rms_error"] = b.noisy_error;
+  // Infinity (a step that never settles) has no JSON number: such a candidate is only ever
+  // chosen when no requirement is set, and then the figure is written as null.
+  j["step_settling_time"] = std::isfinite(b.step_settling_time) ? nlohmann::ordered_json(b.step_settling_time)
+                                                                : nlohmann::ordered_json();
+  j["sine_rms_error"] = b.sine_error;
+  j["sine_frequency"] = s.requirements.sine_frequency;
+  if (s.requirements.any()) {
+    nlohmann::ordered_json req;
+    if (s.requirements.step_settling_time) req["step_settling_time"] = *s.requirements.step_settling_time;
+    if (s.requirements.sine_rms_error) req["sine_rms_error"] = *s.requirements.sine_rms_error;
+    j["requirements"] = req;
+    j["requirements_met"] = s.requirements_met;
+  }
   nlohmann::ordered_json noise = nlohmann::ordered_json::array();
   for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
     noise.push_back(s.design.problem.measurement_noise(i));

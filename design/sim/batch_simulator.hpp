@@ -53,9 +53,20 @@ std::vector<Metrics> simulate_batch(const std::vector<BatchRun<Ctrl>>& runs, con
   std::array<const model::PlantInput*, kBatchLanes> in{};
   for (int l = 0; l < n; ++l) flying[l] = &lanes[l]->state();
   int left = n;
+  // Lanes of one mission (a campaign's draws, a tuning's Monte Carlo cases) share the
+  // reference: it is evaluated once per control step for all of them (evaluate() is a pure
+  // function of the spec and t, so each lane gets the numbers it would compute itself).
+  bool shared = true;
+  for (int l = 1; l < n; ++l)
+    shared = shared && lanes[l]->control_steps() == lanes[0]->control_steps() &&
+             same_reference(lanes[l]->reference_spec(), lanes[0]->reference_spec());
+  const long per_control = lanes[0]->control_steps();
+  Reference<double> ref{};
   for (long k = 0; left > 0; ++k) {
+    const bool share = shared && k % per_control == 0;
+    if (share) ref = evaluate(lanes[0]->reference_spec(), static_cast<double>(k) * h);
     for (int l = 0; l < n; ++l)
-      if (flying[l]) lanes[l]->control(k);
+      if (flying[l]) lanes[l]->control(k, share ? &ref : nullptr);
     if (k >= steps) break;
     for (int l = 0; l < n; ++l)
       if (flying[l]) in[l] = &lanes[l]->plant_input();

@@ -31,6 +31,17 @@ namespace rotorforge::sim {
 // error beyond the bound, or roll/pitch at the singular +-pi/2 of (2b) and (42).
 std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound);
 
+// Roll or pitch this close to +-pi/2 is the singular attitude of (2b) and (42): a flipped vehicle.
+constexpr double kSingularAttitude = M_PI / 2 - 1e-3;
+
+// True exactly when divergence_reason(x, r, bound) is empty.
+inline bool flying(const model::State& x, const Reference<double>& r, double bound) noexcept {
+  for (int i = 0; i < kStateSize; ++i)
+    if (!std::isfinite(x[i])) return false;
+  return !(position_error(x, r) > bound) && !(std::fabs(x[kPhi]) > kSingularAttitude) &&
+         !(std::fabs(x[kTheta]) > kSingularAttitude);
+}
+
 namespace detail {
 template <class C, class = void>
 struct has_fault_estimate : std::false_type {};
@@ -87,13 +98,17 @@ class FlightLane {
   }
 
   long steps() const noexcept { return steps_; }
+  const ReferenceSpec& reference_spec() const noexcept { return sc_->reference; }
+  // Steps per control update.
+  long control_steps() const noexcept { return per_control_; }
 
-  // Step k begins at t = k h: the controller's update when one is due.
-  void control(long k) {
+  // Step k begins at t = k h: the controller's update when one is due. `shared`, when given,
+  // is evaluate(reference_spec(), k h), computed once for lanes that share the reference.
+  void control(long k, const Reference<double>* shared = nullptr) {
     t_ = k * opt_->step;
     f_ = sc_->fault.value(t_);
     if (k % per_control_ != 0) return;
-    ref_ = evaluate(sc_->reference, t_);
+    ref_ = shared ? *shared : evaluate(sc_->reference, t_);
     double xa[kStateSize];
     for (int i = 0; i < kStateSize; ++i) xa[i] = x_[i];
     if (noisy_sensors_) sensors_.corrupt(xa);
@@ -146,6 +161,8 @@ class FlightLane {
   // command the controller had to reject as absurd (kStatusCommandRejected) is no flight
   // either, although the safe command it returned instead keeps the vehicle up.
   bool diverged_after_step() {
+    // The common case, a flight, is decided without building the reason's text.
+    if (flying(x_, ref_, opt_->divergence_bound) && (cmd_.status & kStatusCommandRejected) == 0u) return false;
     std::string why = divergence_reason(x_, ref_, opt_->divergence_bound);
     if (why.empty() && (cmd_.status & kStatusCommandRejected) != 0u)
       why = "the controller rejected its own command as absurd (kStatusCommandRejected)";

@@ -67,6 +67,12 @@ void figure8(const ReferenceSpec& s, double t, Reference<double>& r) {
 
 }  // namespace
 
+bool same_reference(const ReferenceSpec& a, const ReferenceSpec& b) noexcept {
+  return a.kind == b.kind && a.point[0] == b.point[0] && a.point[1] == b.point[1] && a.point[2] == b.point[2] &&
+         a.yaw == b.yaw && a.climb_rate == b.climb_rate && a.radius == b.radius && a.period == b.period &&
+         a.height == b.height && a.trajectory == b.trajectory;
+}
+
 Reference<double> evaluate(const ReferenceSpec& spec, double t) noexcept {
   Reference<double> r{};
   switch (spec.kind) {

@@ -38,4 +38,9 @@ bool parse_reference_kind(const std::string& name, ReferenceSpec::Kind& out) noe
 
 Reference<double> evaluate(const ReferenceSpec& spec, double t) noexcept;
 
+// Whether evaluate() gives the same reference for a and b at every t: every field equal and
+// the same trajectory object (a trajectory is compared by identity, not by its data). The
+// batched engine evaluates such a reference once per step for all its lanes.
+bool same_reference(const ReferenceSpec& a, const ReferenceSpec& b) noexcept;
+
 }  // namespace rotorforge::sim

@@ -21,8 +21,7 @@ std::string divergence_reason(const model::State& x, const Reference<double>& r,
     return buf;
   }
   // Roll or pitch reaching +-pi/2: W(xi) of (2b) is singular and the vehicle has flipped.
-  constexpr double kSingular = M_PI / 2 - 1e-3;
-  if (std::fabs(x[kPhi]) > kSingular || std::fabs(x[kTheta]) > kSingular)
+  if (std::fabs(x[kPhi]) > kSingularAttitude || std::fabs(x[kTheta]) > kSingularAttitude)
     return "roll or pitch reached +-pi/2 (singular attitude)";
   return {};
 }

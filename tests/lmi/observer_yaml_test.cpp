@@ -158,6 +158,37 @@ TEST(ObserverYaml, MeasurementNoiseAndSelection) {
   EXPECT_NE(std::string(how.what()).find("simulated or none"), std::string::npos);
 }
 
+TEST(ObserverYaml, RequirementsAreReadAndBadOnesNamed) {
+  const ObserverProblem none = parse("observer:\n  model: takeoff\n");
+  EXPECT_FALSE(none.requirements.any());
+  const ObserverProblem req =
+      parse("observer:\n  requirements:\n    step_settling_time: 1.0\n    sine_rms_error: 0.005\n"
+            "    sine_frequency: 2\n");
+  ASSERT_TRUE(req.requirements.step_settling_time && req.requirements.sine_rms_error);
+  EXPECT_EQ(*req.requirements.step_settling_time, 1.0);
+  EXPECT_EQ(*req.requirements.sine_rms_error, 0.005);
+  EXPECT_EQ(req.requirements.sine_frequency, 2.0);
+  EXPECT_EQ(parse("observer:\n  requirements: {step_settling_time: 2}\n").requirements.sine_frequency, 1.0);
+  const InputError neg = error_of("observer:\n  requirements:\n    step_settling_time: -1\n");
+  EXPECT_EQ(neg.field(), "observer.requirements.step_settling_time");
+  EXPECT_EQ(neg.line(), 3);
+  EXPECT_EQ(error_of("observer:\n  requirements:\n    sine_rms_error: 0\n").field(),
+            "observer.requirements.sine_rms_error");
+  EXPECT_EQ(error_of("observer:\n  requirements:\n    sine_rms_error: 1e-3\n    sine_frequency: 1000\n").field(),
+            "observer.requirements.sine_frequency");
+  EXPECT_EQ(error_of("observer:\n  requirements:\n    sine_frequency: 2\n").field(),
+            "observer.requirements.sine_frequency");
+  EXPECT_EQ(error_of("observer:\n  requirements: 1\n").field(), "observer.requirements");
+  // Requirements belong to the simulated selection: refused where it does not run.
+  const InputError off = error_of("observer:\n  gamma: 50\n  requirements: {step_settling_time: 1}\n");
+  EXPECT_EQ(off.field(), "observer.requirements");
+  EXPECT_NE(std::string(off.what()).find("selection: simulated"), std::string::npos);
+  EXPECT_EQ(error_of("observer:\n  A: [[0, 1, 0], [0, 0, 1], [0, 0, 0]]\n  B: [[0], [0], [1]]\n  C: [[1, 0, 0], "
+                     "[0, 1, 0]]\n  E: [[0], [0], [1]]\n  requirements: {step_settling_time: 1}\n")
+                .field(),
+            "observer.requirements");
+}
+
 TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
   std::set<std::string> listed;
   for (const auto& k : observer_spec_keys()) {
@@ -170,7 +201,7 @@ TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
     const auto dot = k.find('.');
     const std::string yaml = dot == std::string::npos
                                  ? "observer:\n  " + k + "x: 1\n"
-                                 : "observer:\n  pole_region:\n    " + k.substr(dot + 1) + "x: 1\n";
+                                 : "observer:\n  " + k.substr(0, dot) + ":\n    " + k.substr(dot + 1) + "x: 1\n";
     const std::string leaf = dot == std::string::npos ? k : k.substr(dot + 1);
     EXPECT_NE(std::string(error_of(yaml).what()).find("did you mean '" + leaf + "'"),
               std::string::npos)
@@ -178,7 +209,8 @@ TEST(ObserverYaml, KeyTableListsExactlyTheAcceptedKeys) {
   }
   EXPECT_EQ(listed.count("pole_region.disk_center"), 1u);
   EXPECT_EQ(listed.count("sigma"), 1u);
-  EXPECT_EQ(listed.size(), 17u);
+  EXPECT_EQ(listed.count("requirements.sine_rms_error"), 1u);
+  EXPECT_EQ(listed.size(), 21u);
 }
 
 TEST(ObserverYaml, DocumentationTableMatchesTheKeyTable) {

@@ -101,5 +101,78 @@ TEST(EstimationCost, SineErrorFallsWithGammaAsTheIssueMeasured) {
   EXPECT_GT(slow, 20.0 * fast);
 }
 
+
+TEST(ObserverSelection, RequirementsMoveTheChoiceToTheCheapestCandidateThatMeetsThem) {
+  // GIVEN the part of the default grid around the built-in design's choices, with the
+  // default noise, once without and once with the requirements of the built-in spec (steps
+  // settle within 1 s, 1.5 sin t to 5e-3 RMS)
+  SelectionOptions o;
+  o.gammas = {316.2, 1000.0, 1778.3, 3162.3};
+  o.decay_rates = {4.0, 8.0, 16.0};
+  const ObserverSelection free = select_observer(selection_takeoff(), o);
+  ObserverProblem p = selection_takeoff();
+  p.requirements.step_settling_time = 1.0;
+  p.requirements.sine_rms_error = 5e-3;
+  const ObserverSelection s = select_observer(p, o);
+  // THEN the unconstrained least cost misses the sine requirement (the trade-off under noise)
+  EXPECT_GT(free.best().sine_error, 5e-3);
+  EXPECT_TRUE(free.requirements_met);  // nothing was required of it
+  // AND the constrained choice meets both, is certified, and is the least noisy cost of all
+  // the candidates that meet them, at a price in noise against the free choice
+  ASSERT_TRUE(s.requirements_met);
+  const SelectionCandidate& b = s.best();
+  EXPECT_TRUE(b.certified && b.meets_requirements);
+  EXPECT_LE(b.step_settling_time, 1.0);
+  EXPECT_LE(b.sine_error, 5e-3);
+  for (const SelectionCandidate& c : s.candidates) {
+    if (c.meets_requirements) {
+      EXPECT_GE(c.noisy_error, b.noisy_error) << c.gamma << " " << c.decay_rate;
+    }
+    // The flag says what the figures say.
+    if (c.certified) {
+      EXPECT_EQ(c.meets_requirements, c.step_settling_time <= 1.0 && c.sine_error <= 5e-3);
+    }
+  }
+  EXPECT_GT(b.noisy_error, free.best().noisy_error);
+}
+
+TEST(ObserverSelection, UnreachableRequirementsAreReportedNotHidden) {
+  // A sine error no candidate reaches: the least cost of all is chosen and the selection
+  // says that the requirements are not met.
+  ObserverProblem p = selection_takeoff();
+  p.requirements.sine_rms_error = 1e-9;
+  SelectionOptions o;
+  o.gammas = {100.0, 1000.0};
+  o.decay_rates = {4.0};
+  const ObserverSelection s = select_observer(p, o);
+  EXPECT_FALSE(s.requirements_met);
+  for (const SelectionCandidate& c : s.candidates) {
+    EXPECT_FALSE(c.meets_requirements);
+    if (c.certified) {
+      EXPECT_GE(c.noisy_error, s.best().noisy_error);
+    }
+  }
+}
+
+TEST(EstimationCost, SettlingTimesFollowTheScenarioMetricsDefinition) {
+  // A fast design settles every step of Fig. 9's schedule well within a second; a slow one
+  // (Gamma 10) does not within the 7 s of the first step (NaN: never).
+  ObserverProblem p = selection_takeoff();
+  p.objective.kind = ObjectiveKind::feasibility;
+  p.objective.decay_rate = 8.0;
+  const ObserverDesign d = design_observer(p);
+  const FaultSignal steps{"steps", sim::FaultSpec::paper_steps()};
+  EstimationRun run;
+  const EstimationResult fast = estimation_result(p, d.L, 3000.0 * d.F, steps, run);
+  ASSERT_EQ(fast.settling_times.size(), sim::FaultSpec::paper_steps().step_times().size());
+  for (const double t : fast.settling_times) {
+    EXPECT_GT(t, 0.0);
+    EXPECT_LT(t, 1.0);
+  }
+  EXPECT_NEAR(fast.rms, estimation_rms(p, d.L, 3000.0 * d.F, steps, run), 0.0);
+  const EstimationResult slow = estimation_result(p, d.L, 1e-3 * d.F, steps, run);
+  EXPECT_TRUE(std::isnan(slow.settling_times.front()));
+}
+
 }  // namespace
 }  // namespace rotorforge::observer
