@@ -23,7 +23,11 @@ ObserverLmi build_observer_lmi(const ObserverProblem& p, double alpha) {
   prob.add(Pe >= AffineExpr::identity(n), "normalisation");
   prob.add(p.E.transpose() * Pe == Fe * p.C, "equality_51");
   if (p.law == Law::adaptive) {
-    prob.add(HeQ < 0.0, "lyapunov_51");
+    // With a decay rate alpha > 0 the decay-rate block below, He(Q) + 2 alpha P < 0 with
+    // P >= I, implies (51)'s He(Q) < 0 with a margin of 2 alpha: the block would only make
+    // the SDP larger (every interior-point iteration works on every block). The certificate
+    // checks (51) itself either way.
+    if (!(alpha > 0.0)) prob.add(HeQ < 0.0, "lyapunov_51");
   } else {
     const AffineExpr ete = p.E.transpose() * Pe * p.E;
     prob.add(lmi::symmetric_block(HeQ, -(Q.transpose() * p.E), -2.0 * p.sigma * ete) < 0.0,
