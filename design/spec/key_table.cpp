@@ -296,8 +296,13 @@ std::vector<KeyInfo> make_table() {
   t.push_back(num("tuning.tilt_limit", "0.8", 0, 1.57, true, "rad", "Attitude beyond which a penalty applies"));
   t.push_back(num("tuning.divergence_penalty", "1e4", 0, 1e12, false, "", "Cost of a diverged run"));
   t.push_back(block("tuning.bounds", "Override the table's tuning bounds, [min, max] per gain"));
-  for (const char* g : {"c", "k", "rho", "k_bs", "eta", "integral", "boundary_layer", "command_filter.frequency"})
-    t.push_back(list(std::string("tuning.bounds.") + g, "", 2, 0, 1e6, true, "as the gain", std::string("Bounds of ") + g));
+  // One bounds key per tunable gain of the controller block above (the loader reads the same
+  // set), so that a gain made tunable can be bounded without a second list to keep in step.
+  std::vector<std::string> tunable;
+  for (const KeyInfo& k : t)
+    if (k.tunable && k.path.rfind("controller.", 0) == 0) tunable.push_back(k.path.substr(std::string("controller.").size()));
+  for (const std::string& g : tunable)
+    t.push_back(list("tuning.bounds." + g, "", 2, 0, 1e6, true, "as the gain", "Bounds of " + g));
   t.push_back(boolean("tuning.compare_laws", "true",
                       "design: also tune the other attitude law (k, eta, boundary_layer <-> k_bs) from the same start, "
                       "budget and cost, and ship the lower (design/tuning/law_choice.hpp)"));

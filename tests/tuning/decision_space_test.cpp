@@ -54,6 +54,16 @@ TEST(DecisionSpace, SpecBoundsOverrideTheTable) {
   EXPECT_EQ(d.entries()[1].max, 3.0);
 }
 
+TEST(DecisionSpace, EveryTunableGainCanBeBoundedInTheSpec) {
+  // The feed-forward filter's frequency is tunable: its bounds key is accepted and applied.
+  const spec::Spec s = testing::short_spec(
+      "  parameters: [command_filter.feedforward_frequency]\n  bounds: {command_filter.feedforward_frequency: [20, 80]}\n");
+  const DecisionSpace d(s.tuning, s.file);
+  ASSERT_EQ(d.entries().size(), 1u);
+  EXPECT_EQ(d.entries()[0].min, 20.0);
+  EXPECT_EQ(d.entries()[0].max, 80.0);
+}
+
 TEST(DecisionSpace, DecodeReplacesOnlyTheSearchedGainsAndStaysInBounds) {
   const DecisionSpace d(settings_with({"k", "command_filter.frequency"}), "x.yaml");
   const ControllerGains<double> base = testing::short_spec().controller.gains;
