@@ -11,7 +11,8 @@
 #    C++ side exports, in the same run: plain-Python closed loop and numpy Monte Carlo batch
 #    (both fly examples/paper-original.yaml, the paper's law, as bench_batch's
 #    closed_loop_*/paper-original rows do), cvxopt on LMI (51);
-# 4. times `rotorforge tune` of the built-in spec with --threads 1 and 2;
+# 4. times `rotorforge tune` of the built-in spec with --threads 1 and 2, and on 1 and 2 MPI
+#    ranks of 1 thread each (bench/tune_mpi.sh);
 # 5. measures the float header on an emulated Cortex-M4F (bench/target_cost.sh: instructions
 #    per update() under QEMU, painted stack, code size);
 # 6. times verification campaigns (bench/verify_campaign.sh: 1000 draws on 2 threads, the
@@ -77,6 +78,12 @@ if [[ "$TUNE_REPETITIONS" -gt 0 ]] && "$BUILD/design/cli/rotorforge" tune --help
       fi
     done
   done
+fi
+
+# The same tuning split over 1 and 2 MPI ranks, 1 thread each (bench/tune_mpi.sh; skipped
+# without mpirun or MPI).
+if [[ "$TUNE_REPETITIONS" -gt 0 ]]; then
+  REPETITIONS=$TUNE_REPETITIONS bash "$ROOT/bench/tune_mpi.sh" "$BUILD" "$OUT"
 fi
 
 # The float header on an emulated Cortex-M4F: instructions, stack and code size per update()

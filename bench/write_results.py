@@ -331,6 +331,17 @@ def main():
                  "of CPU on average (the other processes of the shared machine held the rest)", sp >= 1.7)
     else:
         r.target(">= 1.7x faster on 2 threads than on 1", "not measured: `rotorforge tune` was not run", None)
+    tune_mpi = g("tune_mpi.json")
+    name = "tuning on 2 MPI ranks (1 thread each) >= 1.7x faster than on 1 rank, the same gains"
+    if tune_mpi and tune_mpi["mpi"] and tune_mpi["ranks_1"] and tune_mpi["ranks_2"]:
+        m1 = statistics.median(x["wall_s"] for x in tune_mpi["ranks_1"])
+        m2 = statistics.median(x["wall_s"] for x in tune_mpi["ranks_2"])
+        c2 = statistics.median(x["cpu_s"] for x in tune_mpi["ranks_2"])
+        budget = "" if tune_mpi["budget"] == "spec" else f", budget {tune_mpi['budget']}"
+        r.target(name, f"{m1 / m2:.2f}x ({m1:.1f} s vs {m2:.1f} s wall{budget}); the 2 ranks had {c2 / m2:.2f} cores' "
+                 f"worth of CPU; load before `{tune_mpi['load_before']}`", m1 / m2 >= 1.7)
+    else:
+        r.target(name, "not measured: no MPI build or no mpirun (bench/tune_mpi.sh)", None)
 
     # The emulated Cortex-M4F (bench/target_cost.sh).
     target = g("target_summary.json")
@@ -476,6 +487,11 @@ def main():
     for t in sorted(walls):
         r.add(f"- `rotorforge tune --threads {t}` (built-in spec): "
               + ", ".join(f"{w:.1f} s wall ({c:.1f} s CPU)" for w, c in zip(walls[t], cpus[t])))
+    if tune_mpi and tune_mpi["mpi"]:
+        for ranks in (1, 2):
+            r.add(f"- `mpirun -np {ranks} rotorforge tune --threads 1` (built-in spec"
+                  + ("" if tune_mpi["budget"] == "spec" else f", budget {tune_mpi['budget']}") + "): "
+                  + ", ".join(f"{x['wall_s']:.1f} s wall ({x['cpu_s']:.1f} s CPU)" for x in tune_mpi[f"ranks_{ranks}"]))
     r.add()
 
     # The emulated Cortex-M4F.

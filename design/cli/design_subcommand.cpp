@@ -5,6 +5,10 @@
 // plants; the certificate re-checked from design.json's own matrices) -> report.md and its
 // figures. Each stage prints one progress line; a failing stage stops the run with its
 // reason and leaves DIR as it was (everything is staged and moved into place at the end).
+// Under mpirun -np R the ranks tune in lockstep, each evaluation's simulations split over
+// them (design/tuning/evaluator.hpp); everything else (the LMI, which every rank solves for
+// the fault scenarios it flies, excepted) runs on the first rank alone, which also alone
+// prints and writes. The other ranks end after the tuning.
 #include <unistd.h>
 
 #include <chrono>
@@ -68,15 +72,20 @@ void register_design(CLI::App& app, GlobalOptions& g) {
                 "Also run a Monte Carlo campaign of N draws (the spec's verification block) and report its pass rate");
   add_tuning_overrides(c, o->overrides);
   c->callback([o, &g]() {
+    const verify::ProcessGroup& group = verify::ProcessGroup::world();
+    refuse_launch_without_mpi(group, "tuning");
     if (o->verify_draws < 0)
       throw InputError("", 0, "--verify-draws", "expected 0 (none) or more draws, got " + std::to_string(o->verify_draws));
     const auto t0 = std::chrono::steady_clock::now();
     auto say = [&](const std::string& line) {
-      if (!g.quiet) std::cerr << "design: " << line << "\n";
+      if (!g.quiet && group.root()) std::cerr << "design: " << line << "\n";
     };
     spec::Spec s = spec::load_spec(o->spec);
     apply_tuning_overrides(o->overrides, s);
-    OutputDir out(o->out);
+    // On the first rank, which alone writes, before the work: a bad -o fails now.
+    std::optional<OutputDir> out;
+    on_first_rank(group, [&] { out.emplace(o->out); });
+    if (o->no_tune && !group.root()) return;  // nothing to split over the ranks
     DesignReport rep;
     rep.spec = &s;
 
@@ -108,7 +117,6 @@ void register_design(CLI::App& app, GlobalOptions& g) {
         obs = selection->design;
         takeoff = takeoff_gains(*obs);
         rep.selection = &*selection;
-        rep.selection_plot = plot_observer_selection(out.staging().string(), *selection);
         char buf[240];
         std::snprintf(buf, sizeof buf,
                       "[1/5] lmi: observer selection, %zu candidates in %.2f s: Gamma %.4g, decay rate %.4g 1/s, "
@@ -117,12 +125,11 @@ void register_design(CLI::App& app, GlobalOptions& g) {
                       selection->best().decay_rate, selection->best().noise_free_error, selection->best().noisy_error);
         say(buf);
       } else {
-        LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet);
+        LmiHeartbeat beat("design", static_cast<long>(problem.A.rows()), !g.quiet && group.root());
         obs = observer::design_observer(problem, beat.options());
         takeoff = takeoff_observer(s, "");
       }
       rep.observer = &*obs;
-      out.stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");
       char buf[200];
       std::snprintf(buf, sizeof buf, "[1/5] lmi: %s observer, certified, poles max Re %.4g, %.1f ms",
                     observer::law_name(obs->problem.law).c_str(), obs->certificate.spectral_abscissa,
@@ -139,25 +146,27 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     if (o->no_tune) {
       say("[2/5] tune: skipped (--no-tune), the spec's gains are used");
     } else {
-      tuning::ProgressLine line(std::cerr, !g.quiet && ::isatty(STDERR_FILENO));
+      tuning::ProgressLine line(std::cerr, !g.quiet && group.root() && ::isatty(STDERR_FILENO));
       try {
         laws = tuning::tune_laws(s, [&](const std::string& law, const tuning::TuningProgress& p) {
           tuning::TuningProgress q = p;
           q.stage = law + " " + p.stage;
           line.update(q);
-        }, takeoff ? &*takeoff : nullptr);
+        }, takeoff ? &*takeoff : nullptr, group);
       } catch (...) {
         line.finish();
         throw;
       }
       line.finish();
+      // The other ranks' part ends here: what follows runs on the first rank alone.
+      if (!group.root()) return;
       tuned = &laws->shipped();
       gains = tuned->gains;
       rep.tuning = tuned;
       rep.laws = &*laws;
-      out.stage("gains.json", tuning::gains_json(*tuned, s).dump(2) + "\n");
-      out.stage("history.csv", tuning::history_csv(*tuned));
-      if (tuning::plot_convergence(out.staging().string())) rep.convergence_plot = "convergence.png";
+      out->stage("gains.json", tuning::gains_json(*tuned, s).dump(2) + "\n");
+      out->stage("history.csv", tuning::history_csv(*tuned));
+      if (tuning::plot_convergence(out->staging().string())) rep.convergence_plot = "convergence.png";
       char buf[200];
       for (const tuning::TuningResult& t : laws->results) {
         std::snprintf(buf, sizeof buf, "[2/5] tune %s: cost %.5g -> %.5g in %ld evaluations, %.1f s%s",
@@ -167,6 +176,10 @@ void register_design(CLI::App& app, GlobalOptions& g) {
       }
     }
 
+    // The first stage's files, written once the work shared with the other ranks is done.
+    if (obs) out->stage("observer.json", observer::design_to_json(*obs).dump(2) + "\n");
+    if (selection) rep.selection_plot = plot_observer_selection(out->staging().string(), *selection);
+
     // 3. design.json and the header.
     const runs::ControllerKind shipped = tuned ? tuned->controller : runs::ControllerKind::kBsmc;
     codegen::Design d = codegen::design_from_spec(
@@ -174,7 +187,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     if (obs) d.observer = codegen::observer_design_block(*obs, s.controller.sample_period);
     if (selection) d.observer->selection = observer::selection_to_json(*selection);
     const codegen::OutputFiles files = codegen::generated_files(d, s.file, true);
-    for (const auto& [name, content] : files) out.stage(name, content);
+    for (const auto& [name, content] : files) out->stage(name, content);
     rep.design_files = files;
     say("[3/5] generate: design.json and " + d.codegen.header + " (namespace " + d.codegen.name_space + ", " +
         d.codegen.scalar + ")");
@@ -187,7 +200,7 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     if (laws)
       for (const tuning::TuningResult& t : laws->results)
         if (&t != tuned) other = &t;
-    rep.verification = verify_design(final_spec, design_json, takeoff ? &*takeoff : nullptr, out.staging().string(),
+    rep.verification = verify_design(final_spec, design_json, takeoff ? &*takeoff : nullptr, out->staging().string(),
                                      shipped, other ? &other->gains : nullptr);
     {
       char buf[200];
@@ -219,10 +232,10 @@ void register_design(CLI::App& app, GlobalOptions& g) {
       ro.interactive = !g.quiet && ::isatty(STDERR_FILENO);
       ro.quiet = true;
       const CampaignRun run = run_campaign(setup, verify::ProcessGroup::single(), ro);
-      out.stage("campaign_draws.csv", run.draws_csv);
-      out.stage("campaign_summary.json", run.summary.dump(2) + "\n");
+      out->stage("campaign_draws.csv", run.draws_csv);
+      out->stage("campaign_summary.json", run.summary.dump(2) + "\n");
       const std::vector<std::string> plots =
-          verify::plot_campaign(out.staging().string(), run.results, campaign.verification, "campaign_");
+          verify::plot_campaign(out->staging().string(), run.results, campaign.verification, "campaign_");
       rep.campaign = campaign_report_markdown(run, campaign.verification, plots, "campaign_");
       say("[4/5] verify: Monte Carlo campaign, " + campaign_summary_line(run));
     }
@@ -233,14 +246,14 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     // 5. The report.
     rep.wall_time_s = seconds_since(t0);
     const std::string report_md = design_report_markdown(rep);
-    out.stage("report.md", report_md);
+    out->stage("report.md", report_md);
     // The same content as one self-contained page, the figures embedded.
-    out.stage("report.html", report::markdown_to_html(report_md, out.staging().string(), "rotorforge design report"));
+    out->stage("report.html", report::markdown_to_html(report_md, out->staging().string(), "rotorforge design report"));
     if (!rep.unflyable.empty() && !o->allow_unflyable)
       throw NoSolution("verification", std::to_string(rep.unflyable.size()) + " verification runs are not flyable (" +
                                            rep.unflyable.front() + "); see the report for all of them, or pass "
                                            "--allow-unflyable to write the design anyway");
-    out.commit();
+    out->commit();
     char buf[200];
     std::snprintf(buf, sizeof buf, "[5/5] report: %s/report.md and report.html (%.1f s in all)", o->out.c_str(), seconds_since(t0));
     say(buf);

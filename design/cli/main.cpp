@@ -10,6 +10,7 @@
 #include "design/common/errors.hpp"
 #include "design/common/output_dir.hpp"
 #include "design/common/version.hpp"
+#include "design/verify/launcher_env.hpp"
 
 int main(int argc, char** argv) {
   using namespace rotorforge;
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
     std::cerr << "rotorforge: " << msg << "\n";
     return 2;
   }
+  // Under an MPI launcher the ranks run the same steps, so bad input and a problem without
+  // an answer stop every rank alike: the first rank says so, once (the exit codes stay).
+  const bool speaks = verify::launcher_env().rank == 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -60,10 +64,10 @@ int main(int argc, char** argv) {
               << "(run `rotorforge --help` or `rotorforge <command> --help`)\n";
     return 2;
   } catch (const InputError& e) {
-    std::cerr << "rotorforge: error: " << e.what() << "\n";
+    if (speaks) std::cerr << "rotorforge: error: " << e.what() << "\n";
     return 2;
   } catch (const NoSolution& e) {
-    std::cerr << "rotorforge: no acceptable answer: " << e.what() << "\n";
+    if (speaks) std::cerr << "rotorforge: no acceptable answer: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "rotorforge: internal error: " << e.what() << "\n";

@@ -83,14 +83,51 @@ std::string campaign_summary_line(const CampaignRun& run) {
   return buf;
 }
 
-void refuse_launch_without_mpi(const verify::ProcessGroup& group) {
+void refuse_launch_without_mpi(const verify::ProcessGroup& group, const std::string& work) {
   if (!group.launched_without_mpi()) return;
   if (group.launcher().rank != 0) group.abort(2);
   throw InputError("", 0, "mpirun",
                    "started by an MPI launcher with " + std::to_string(group.launcher().size) +
                        " processes, but this rotorforge was built without MPI (ROTORFORGE_MPI=OFF or MPI not found), so "
-                       "every process would run the whole campaign; run it as one process, or build with Open MPI "
+                       "every process would run the whole " + work + "; run it as one process, or build with Open MPI "
                        "(scripts/setup.sh installs it)");
+}
+
+namespace {
+
+// main()'s exit code for a failure.
+int exit_code_of(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const CLI::RuntimeError& x) {
+    return x.get_exit_code();
+  } catch (const InputError&) {
+    return 2;
+  } catch (const NoSolution&) {
+    return 1;
+  } catch (...) {
+    return 3;
+  }
+}
+
+}  // namespace
+
+void on_first_rank(const verify::ProcessGroup& group, const std::function<void()>& step) {
+  if (group.size() == 1) {
+    step();
+    return;
+  }
+  std::exception_ptr failed;
+  if (group.root()) {
+    try {
+      step();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  }
+  const std::vector<double> codes = group.all_gather({failed ? static_cast<double>(exit_code_of(failed)) : 0.0});
+  if (failed) std::rethrow_exception(failed);
+  if (codes.front() != 0) throw CLI::RuntimeError(static_cast<int>(codes.front()));
 }
 
 }  // namespace rotorforge::cli

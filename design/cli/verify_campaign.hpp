@@ -3,6 +3,7 @@
 // rank's threads, the blocks merged on the first rank, and the files' contents.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,7 +46,14 @@ CampaignRun run_campaign(const verify::CampaignSetup& setup, const verify::Proce
 std::string campaign_summary_line(const CampaignRun& run);
 
 // Throws InputError on the first rank (exit 2, once) when a build without MPI runs under a
-// launcher; the other ranks exit 2 quietly.
-void refuse_launch_without_mpi(const verify::ProcessGroup& group);
+// launcher; the other ranks exit 2 quietly. `work` names what every process would run in
+// full ("campaign", "tuning").
+void refuse_launch_without_mpi(const verify::ProcessGroup& group, const std::string& work = "campaign");
+
+// Runs `step` on the first rank only (creating the output folder, say) and tells every rank
+// whether it succeeded (a collective), so that a failure there stops the other ranks at once
+// instead of leaving them waiting in the tuning's collectives. The first rank rethrows the
+// failure; the others end quietly with its exit code (CLI::RuntimeError).
+void on_first_rank(const verify::ProcessGroup& group, const std::function<void()>& step);
 
 }  // namespace rotorforge::cli

@@ -35,13 +35,13 @@ std::vector<std::string> other_law_parameters(const std::vector<std::string>& pa
 
 LawChoice tune_laws(const spec::Spec& spec,
                     const std::function<void(const std::string&, const TuningProgress&)>& progress,
-                    const runs::TakeoffObserverGains* observer) {
+                    const runs::TakeoffObserverGains* observer, const verify::ProcessGroup& group) {
   LawChoice choice;
   auto run = [&](const spec::Spec& s) {
     // The law follows from the gain list (tuner.hpp); its name labels the progress.
     const bool bs = std::find(s.tuning.parameters.begin(), s.tuning.parameters.end(), "k_bs") != s.tuning.parameters.end();
     const std::string law = bs ? "backstepping" : "bsmc";
-    choice.results.push_back(tune(s, [&](const TuningProgress& p) { if (progress) progress(law, p); }, observer));
+    choice.results.push_back(tune(s, [&](const TuningProgress& p) { if (progress) progress(law, p); }, observer, group));
   };
   run(spec);
   const std::vector<std::string> other = other_law_parameters(spec.tuning.parameters);

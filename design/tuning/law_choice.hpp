@@ -31,9 +31,11 @@ struct LawChoice {
 std::vector<std::string> other_law_parameters(const std::vector<std::string>& parameters);
 
 // Tunes the spec's gain list and, with spec.tuning.compare_laws, the other law's; progress
-// gets the law's name ("bsmc" / "backstepping") before each tuning's own progress.
+// gets the law's name ("bsmc" / "backstepping") before each tuning's own progress. Both
+// tunings split their evaluations over `group` (tune()).
 LawChoice tune_laws(const spec::Spec& spec,
                     const std::function<void(const std::string& law, const TuningProgress&)>& progress = {},
-                    const runs::TakeoffObserverGains* observer = nullptr);
+                    const runs::TakeoffObserverGains* observer = nullptr,
+                    const verify::ProcessGroup& group = verify::ProcessGroup::single());
 
 }  // namespace rotorforge::tuning

@@ -114,7 +114,7 @@ bool needs_observer(const spec::Spec& spec) {
 }
 
 TuningResult tune(const spec::Spec& given, const std::function<void(const TuningProgress&)>& progress,
-                  const runs::TakeoffObserverGains* observer) {
+                  const runs::TakeoffObserverGains* observer, const verify::ProcessGroup& group) {
   const Clock::time_point t0 = Clock::now();
   // tuning.start: rule replaces the spec's gains by the pole-placement rule's
   // (start_gains.hpp) as the start point and as the values of the gains not searched.
@@ -140,12 +140,13 @@ TuningResult tune(const spec::Spec& given, const std::function<void(const Tuning
 
   ThreadPool pool(t.threads);
   res.threads = pool.size();
-  const Evaluator ev(spec, res.scenarios, space, cost, res.controller, pool, observer);
+  res.ranks = group.size();
+  const Evaluator ev(spec, res.scenarios, space, cost, res.controller, pool, observer, group);
 
   // The smoothed cost of the refinement: the spec's law with sign replaced by tanh.
   spec::Spec smooth_spec = spec;
   if (smooth_spec.controller.switching == Switching::kSign) smooth_spec.controller.switching = Switching::kTanh;
-  const Evaluator smoothed(smooth_spec, res.scenarios, space, cost, res.controller, pool, observer);
+  const Evaluator smoothed(smooth_spec, res.scenarios, space, cost, res.controller, pool, observer, group);
   const bool use_ipopt = t.ipopt && t.ipopt_iterations > 0;
 
   // Progress: the remaining time is estimated from the time per simulation so far and the

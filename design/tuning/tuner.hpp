@@ -68,15 +68,21 @@ struct TuningResult {
   std::uint64_t seed = 0;
   bool tie_xy = false;  // the y-channel gains were tied to the x-channel ones
   bool start_from_rule = false;  // start gains from the pole-placement rule (tuning.start: rule)
-  int threads = 0;
+  int threads = 0;  // per rank
+  int ranks = 1;    // processes the evaluations were split over (not in gains.json: the result is the same)
   double wall_time_s = 0;
 };
 
 // Tunes the gains of spec (spec.tuning says how). InputError for invalid settings (naming
 // the key), NoSolution("tuning") when no evaluated point kept every run bounded. Scenarios
-// with a thrust fault fly with `observer` when given (see needs_observer).
+// with a thrust fault fly with `observer` when given (see needs_observer). Under a process
+// group of several ranks, every rank calls tune() with the same arguments and runs the same
+// optimiser path; each evaluation's simulations are split over the ranks (evaluator.hpp),
+// and every rank returns the same result, equal bit for bit to one process's (the wall
+// time aside). `progress` may differ between ranks (the first rank alone prints).
 TuningResult tune(const spec::Spec& spec, const std::function<void(const TuningProgress&)>& progress = {},
-                  const runs::TakeoffObserverGains* observer = nullptr);
+                  const runs::TakeoffObserverGains* observer = nullptr,
+                  const verify::ProcessGroup& group = verify::ProcessGroup::single());
 
 // A_1..A_3 of the chattering term (tuning_cost.hpp): the vehicle's torque authority at hover
 // (design/model/authority.hpp), 1 for an axis without a finite one.

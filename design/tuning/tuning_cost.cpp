@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "design/common/errors.hpp"
 
@@ -79,6 +80,57 @@ ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSet
     const double lived = duration > 0 ? std::clamp(c.divergence_time / duration, 0.0, 1.0) : 0.0;
     c.cost = s.divergence_penalty * (2.0 - lived);
   }
+  return c;
+}
+
+namespace {
+
+void pack_cost_text(const std::string& text, std::vector<double>& out) {
+  out.push_back(static_cast<double>(text.size()));
+  for (const char ch : text) out.push_back(static_cast<double>(static_cast<unsigned char>(ch)));
+}
+
+double take_cost_value(const std::vector<double>& in, std::size_t& at) {
+  if (at >= in.size()) throw std::runtime_error("packed scenario cost: the values end early");
+  return in[at++];
+}
+
+std::string take_cost_text(const std::vector<double>& in, std::size_t& at) {
+  const double n = take_cost_value(in, at);
+  if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(in.size() - at))
+    throw std::runtime_error("packed scenario cost: not a string length");
+  std::string text(static_cast<std::size_t>(n), '\0');
+  for (char& ch : text) {
+    const double b = in[at++];
+    if (!(b >= 0 && b <= 255) || b != std::floor(b)) throw std::runtime_error("packed scenario cost: not a byte");
+    ch = static_cast<char>(static_cast<unsigned char>(b));
+  }
+  return text;
+}
+
+}  // namespace
+
+void pack_scenario_cost(const ScenarioCost& c, std::vector<double>& out) {
+  pack_cost_text(c.scenario, out);
+  for (const double v : {c.cost, c.tracking, c.chattering, c.saturation, c.tilt}) out.push_back(v);
+  out.push_back(c.diverged ? 1.0 : 0.0);
+  out.push_back(c.divergence_time);
+  pack_cost_text(c.divergence_reason, out);
+  out.push_back(c.max_tilt);
+  out.push_back(c.max_rotor_speed);
+}
+
+ScenarioCost unpack_scenario_cost(const std::vector<double>& in, std::size_t& at) {
+  ScenarioCost c;
+  c.scenario = take_cost_text(in, at);
+  for (double* v : {&c.cost, &c.tracking, &c.chattering, &c.saturation, &c.tilt}) *v = take_cost_value(in, at);
+  const double diverged = take_cost_value(in, at);
+  if (diverged != 0.0 && diverged != 1.0) throw std::runtime_error("packed scenario cost: not a flag");
+  c.diverged = diverged == 1.0;
+  c.divergence_time = take_cost_value(in, at);
+  c.divergence_reason = take_cost_text(in, at);
+  c.max_tilt = take_cost_value(in, at);
+  c.max_rotor_speed = take_cost_value(in, at);
   return c;
 }
 

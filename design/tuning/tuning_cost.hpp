@@ -69,6 +69,14 @@ struct ScenarioCost {
 // do not count (see tuning_cost.cpp).
 ScenarioCost scenario_cost(const sim::Metrics& m, double duration, const CostSettings& s, bool disturbed = false);
 
+// A ScenarioCost as doubles and back, lossless: every number keeps its bits (NaN and
+// infinities included), a flag is 0 or 1, a string its length and then one byte per double.
+// The ranks of a process group hand their runs to each other this way (evaluator.cpp).
+void pack_scenario_cost(const ScenarioCost& c, std::vector<double>& out);
+// Reads the ScenarioCost packed at in[at] and moves `at` past it; std::runtime_error when
+// the values end early or do not hold a packed ScenarioCost.
+ScenarioCost unpack_scenario_cost(const std::vector<double>& in, std::size_t& at);
+
 // The aggregate of the runs' costs (in their order; the sum is taken in that order so the
 // value does not depend on which thread finished first).
 double aggregate_cost(const std::vector<ScenarioCost>& runs, Aggregate a);

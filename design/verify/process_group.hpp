@@ -30,8 +30,14 @@ class ProcessGroup {
 
   // The block [first, first + count) of `total` items that this rank takes.
   void block(long total, long& first, long& count) const noexcept;
+  // The block of rank `rank` out of `size`: contiguous, in rank order, sizes differing by at
+  // most one; empty for some ranks when size > total.
+  static void block_of(long total, int rank, int size, long& first, long& count) noexcept;
   // Concatenates every rank's values on the root in rank order (empty on the others).
   std::vector<double> gather(const std::vector<double>& local) const;
+  // Concatenates every rank's values in rank order on every rank; the ranks' sizes may
+  // differ (and be 0). A collective: every rank of the group must call it.
+  std::vector<double> all_gather(const std::vector<double>& local) const;
   // Stops every rank after a failure on one (MPI_Abort); a no-op alone.
   [[noreturn]] void abort(int code) const;
 

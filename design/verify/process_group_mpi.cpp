@@ -59,6 +59,25 @@ std::vector<double> ProcessGroup::gather(const std::vector<double>& local) const
   return all;
 }
 
+std::vector<double> ProcessGroup::all_gather(const std::vector<double>& local) const {
+  if (size_ == 1) return local;
+  // The sizes first (one int per rank), then the values at their offsets in rank order.
+  const int n = static_cast<int>(local.size());
+  std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) {
+    offsets[static_cast<std::size_t>(r)] = total;
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  std::vector<double> all(static_cast<std::size_t>(total));
+  // MPI wants a valid address even for an empty block.
+  double none = 0;
+  MPI_Allgatherv(n > 0 ? local.data() : &none, n, MPI_DOUBLE, total > 0 ? all.data() : &none, counts.data(),
+                 offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  return all;
+}
+
 void ProcessGroup::abort(int code) const {
   if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);

@@ -23,6 +23,8 @@ bool ProcessGroup::built_with_mpi() noexcept { return false; }
 
 std::vector<double> ProcessGroup::gather(const std::vector<double>& local) const { return local; }
 
+std::vector<double> ProcessGroup::all_gather(const std::vector<double>& local) const { return local; }
+
 void ProcessGroup::abort(int code) const { std::exit(code); }
 
 }  // namespace rotorforge::verify

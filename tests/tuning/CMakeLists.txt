@@ -22,3 +22,11 @@ target_compile_options(rotorforge_tune_command_tests PRIVATE ${ROTORFORGE_WARNIN
 target_compile_definitions(rotorforge_tune_command_tests PRIVATE ROTORFORGE_EXE="$<TARGET_FILE:rotorforge>")
 add_dependencies(rotorforge_tune_command_tests rotorforge)
 gtest_discover_tests(rotorforge_tune_command_tests PROPERTIES TIMEOUT 120)
+if(ROTORFORGE_HAVE_MPI)
+  target_compile_definitions(rotorforge_tune_command_tests PRIVATE ROTORFORGE_TEST_HAVE_MPI)
+  # tune under 1, 2 and 3 ranks (and design under 2) writes what one process writes, byte for byte.
+  add_test(NAME tune_mpi_ranks_match_one_process
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_tune_test.sh $<TARGET_FILE:rotorforge> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(tune_mpi_ranks_match_one_process PROPERTIES TIMEOUT 300)
+endif()

@@ -81,5 +81,21 @@ TEST(TuneCommand, NoStableGainsExitOneAndLeaveNoOutput) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(TuneCommand, ABuildWithoutMpiRefusesToRunUnderALauncher) {
+#ifdef ROTORFORGE_TEST_HAVE_MPI
+  GTEST_SKIP() << "built with MPI: tune runs under mpirun (tune_mpi_ranks_match_one_process)";
+#else
+  TempDir tmp;
+  const auto spec = tmp.write("short.yaml", testing::short_spec_yaml());
+  const std::string out = (tmp.path() / "out").string();
+  const auto r = testing::run_cli_command("OMPI_COMM_WORLD_SIZE=3 OMPI_COMM_WORLD_RANK=0 " + std::string(ROTORFORGE_EXE) +
+                                          " tune " + spec.string() + " -o " + out + " --budget 2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("built without MPI"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("whole tuning"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+#endif
+}
+
 }  // namespace
 }  // namespace rotorforge

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
 
 #include "design/common/errors.hpp"
 #include "design/tuning/tuning_cost.hpp"
@@ -154,6 +157,42 @@ TEST(TuningCost, SettingsComeFromTheSpecAndBadNamesAreInputErrors) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "tuning.aggregate");
   }
+}
+
+// GIVEN runs with every kind of value a run can carry (NaN, infinities, -0, a long reason
+// with bytes beyond ASCII) WHEN they are packed to doubles and read back, one after the other
+// THEN every field has its bits again, and a cut packing is refused.
+TEST(TuningCost, PackedRunsReadBackBitForBit) {
+  auto same_bits = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  ScenarioCost a = scenario_cost(diverged_at(1.25), 3.0, CostSettings{});
+  a.scenario = "paper-III";
+  a.divergence_reason = "tilt \xc2\xb0 beyond 90, state not finite\n";
+  a.tracking = std::nan("");
+  a.chattering = -0.0;
+  a.max_rotor_speed = INFINITY;
+  ScenarioCost b = scenario_cost(flown(0.5, 0.25), 3.0, CostSettings{});
+  b.scenario = "";
+  b.tilt = 1e-310;  // subnormal
+  b.saturation = -INFINITY;
+  std::vector<double> packed;
+  pack_scenario_cost(a, packed);
+  pack_scenario_cost(b, packed);
+  std::size_t at = 0;
+  for (const ScenarioCost* want : {&a, &b}) {
+    const ScenarioCost got = unpack_scenario_cost(packed, at);
+    EXPECT_EQ(got.scenario, want->scenario);
+    EXPECT_EQ(got.divergence_reason, want->divergence_reason);
+    EXPECT_EQ(got.diverged, want->diverged);
+    for (auto field : {&ScenarioCost::cost, &ScenarioCost::tracking, &ScenarioCost::chattering,
+                       &ScenarioCost::saturation, &ScenarioCost::tilt, &ScenarioCost::divergence_time,
+                       &ScenarioCost::max_tilt, &ScenarioCost::max_rotor_speed})
+      EXPECT_TRUE(same_bits(got.*field, want->*field)) << got.*field << " vs " << want->*field;
+  }
+  EXPECT_EQ(at, packed.size());
+  packed.pop_back();
+  at = 0;
+  unpack_scenario_cost(packed, at);
+  EXPECT_THROW(unpack_scenario_cost(packed, at), std::runtime_error);
 }
 
 }  // namespace

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# `rotorforge tune` under `mpirun -np R` for R = 1, 2, 3 writes the same files as one process
+# without a launcher, with the same bytes (gains.json but for its wall_time_s line, which
+# times the run), and nothing else into the output folder; `design` under 2 ranks writes the
+# same gains.json, history.csv, design.json and header as one process.
+# Usage: mpi_tune_test.sh ROTORFORGE MPIEXEC SOURCE_DIR
+set -euo pipefail
+exe=$1 mpiexec=$2 src=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mpi=(bash "$src/tests/verify/mpirun.sh" "$mpiexec")
+# The short tuning spec of tests/tuning/short_spec.hpp: two 3 s scenarios, so that one point's
+# 2 runs leave a rank empty at R = 3, and Ipopt's gradient batches split unevenly; a budget of
+# 10 (a global CRS2 stage of 5 evaluations, then BOBYQA) and 2 Ipopt iterations.
+cat > "$work/short.yaml" <<'YAML'
+vehicle:
+  preset: paper
+  max_rotor_speed: 0
+plant:
+  actuators: ideal
+simulation:
+  duration: 3.0
+  window: [0.5, 3.0]
+controller:
+  rho: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+scenarios:
+  - name: short-I
+    base: paper-I
+    duration: 3.0
+  - name: short-II
+    base: paper-II
+    duration: 3.0
+tuning:
+  start: spec
+  scenarios: [short-I, short-II]
+  monte_carlo: 0
+  budget: 10
+  global_fraction: 0.5
+  threads: 1
+  ipopt_iterations: 2
+YAML
+# gains.json without the line of the run's wall time.
+untimed() { grep -v '"wall_time_s":' "$1"; }
+status=0
+same() {  # same FILE PLAIN_DIR OTHER_DIR LABEL
+  local a="$2/$1" b="$3/$1"
+  if [ "$1" = gains.json ]; then
+    if ! cmp -s <(untimed "$a") <(untimed "$b"); then
+      echo "FAIL: $1 differs ($4)"; diff <(untimed "$a") <(untimed "$b") | head -5 || true; status=1
+    fi
+  elif ! cmp -s "$a" "$b"; then
+    echo "FAIL: $1 differs ($4)"; status=1
+  fi
+}
+"$exe" tune -q "$work/short.yaml" -o "$work/plain" --seed 5
+for ranks in 1 2 3; do
+  out="$work/r$ranks"
+  "${mpi[@]}" "$ranks" "$exe" tune -q "$work/short.yaml" -o "$out" --seed 5
+  if [ "$(ls -A "$work/plain")" != "$(ls -A "$out")" ]; then
+    echo "FAIL: other files with $ranks ranks: $(ls -A "$out" | tr '\n' ' ')"; status=1
+  fi
+  for f in $(ls -A "$work/plain"); do same "$f" "$work/plain" "$out" "$ranks ranks"; done
+done
+grep -q '"ran": true' "$work/plain/gains.json" || { echo "FAIL: Ipopt did not run"; status=1; }
+# design: the ranks tune, the first rank alone goes on (generation, verification, report).
+"$exe" design -q "$work/short.yaml" -o "$work/dplain" --seed 5 --allow-unflyable
+"${mpi[@]}" 2 "$exe" design -q "$work/short.yaml" -o "$work/d2" --seed 5 --allow-unflyable
+for f in gains.json history.csv design.json; do same "$f" "$work/dplain" "$work/d2" "design, 2 ranks"; done
+for h in "$work/dplain"/*.hpp; do same "$(basename "$h")" "$work/dplain" "$work/d2" "design, 2 ranks"; done
+if [ $status -eq 0 ]; then echo "1 passed, 0 failed"; fi
+exit $status
