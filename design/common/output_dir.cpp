@@ -197,6 +197,11 @@ void unblock_in_child() {
 
 }  // namespace
 
+void abandon_live_output_dirs() noexcept {
+  std::lock_guard<std::mutex> g(registry_mutex());
+  for (OutputDir* d : registry()) d->abandon();
+}
+
 void install_output_signal_handling() {
   static std::once_flag once;
   std::call_once(once, [] {

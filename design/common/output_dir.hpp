@@ -51,6 +51,10 @@ class OutputDir {
   bool committed_ = false;
 };
 
+// Abandons every live OutputDir: for a process about to end without unwinding its stack
+// (a rank stopping all ranks with MPI_Abort), which would otherwise leave its staging folder.
+void abandon_live_output_dirs() noexcept;
+
 // Blocks SIGINT, SIGTERM and SIGHUP in the calling thread (and so in every thread it starts
 // later) and hands them to one thread that removes the staging folders of the live
 // OutputDirs (and the empty folders they created), then ends the process by the same

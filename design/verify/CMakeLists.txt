@@ -3,6 +3,7 @@
 # evaluations over the same group and rotorforge_verify sits above the tuning layer.
 add_library(rotorforge_process_group STATIC launcher_env.cpp process_group_common.cpp)
 target_include_directories(rotorforge_process_group PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorforge_process_group PRIVATE rotorforge_common)
 target_compile_options(rotorforge_process_group PRIVATE ${ROTORFORGE_WARNINGS})
 # ROTORFORGE_MPI (AUTO | ON | OFF, top-level CMakeLists.txt) decides ROTORFORGE_HAVE_MPI.
 if(ROTORFORGE_HAVE_MPI)

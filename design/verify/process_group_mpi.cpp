@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "design/common/output_dir.hpp"
 #include "design/verify/process_group.hpp"
 
 namespace rotorforge::verify {
@@ -79,6 +80,9 @@ std::vector<double> ProcessGroup::all_gather(const std::vector<double>& local) c
 }
 
 void ProcessGroup::abort(int code) const {
+  // MPI_Abort ends this process without unwinding: no staging folder of this rank's output
+  // may stay behind (the other ranks get SIGTERM, which their signal thread handles).
+  abandon_live_output_dirs();
   if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
 }

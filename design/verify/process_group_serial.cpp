@@ -1,6 +1,7 @@
 // ProcessGroup of a build without MPI: always this process alone.
 #include <cstdlib>
 
+#include "design/common/output_dir.hpp"
 #include "design/verify/process_group.hpp"
 
 namespace rotorforge::verify {
@@ -25,6 +26,9 @@ std::vector<double> ProcessGroup::gather(const std::vector<double>& local) const
 
 std::vector<double> ProcessGroup::all_gather(const std::vector<double>& local) const { return local; }
 
-void ProcessGroup::abort(int code) const { std::exit(code); }
+void ProcessGroup::abort(int code) const {
+  abandon_live_output_dirs();  // std::exit runs no destructor of the stack's OutputDirs
+  std::exit(code);
+}
 
 }  // namespace rotorforge::verify

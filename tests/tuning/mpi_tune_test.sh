@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `rotorforge tune` under `mpirun -np R` for R = 1, 2, 3 writes the same files as one process
 # without a launcher, with the same bytes (gains.json but for its wall_time_s line, which
-# times the run), and nothing else into the output folder; `design` under 2 ranks writes the
-# same gains.json, history.csv, design.json and header as one process.
+# times the run), and nothing else into the output folder; `design` under 2 ranks, which
+# tunes the spec's law alone here (tuning.compare_laws: false), writes the same gains.json,
+# history.csv and convergence.png as that one-process `tune`.
 # Usage: mpi_tune_test.sh ROTORFORGE MPIEXEC SOURCE_DIR
 set -euo pipefail
 exe=$1 mpiexec=$2 src=$3
@@ -12,6 +13,7 @@ mpi=(bash "$src/tests/verify/mpirun.sh" "$mpiexec")
 # The short tuning spec of tests/tuning/short_spec.hpp: two 3 s scenarios, so that one point's
 # 2 runs leave a rank empty at R = 3, and Ipopt's gradient batches split unevenly; a budget of
 # 10 (a global CRS2 stage of 5 evaluations, then BOBYQA) and 2 Ipopt iterations.
+# (design's verification flies every built-in scenario too: its one run is most of the time.)
 cat > "$work/short.yaml" <<'YAML'
 vehicle:
   preset: paper
@@ -38,6 +40,7 @@ tuning:
   global_fraction: 0.5
   threads: 1
   ipopt_iterations: 2
+  compare_laws: false
 YAML
 # gains.json without the line of the run's wall time.
 untimed() { grep -v '"wall_time_s":' "$1"; }
@@ -63,9 +66,8 @@ for ranks in 1 2 3; do
 done
 grep -q '"ran": true' "$work/plain/gains.json" || { echo "FAIL: Ipopt did not run"; status=1; }
 # design: the ranks tune, the first rank alone goes on (generation, verification, report).
-"$exe" design -q "$work/short.yaml" -o "$work/dplain" --seed 5 --allow-unflyable
 "${mpi[@]}" 2 "$exe" design -q "$work/short.yaml" -o "$work/d2" --seed 5 --allow-unflyable
-for f in gains.json history.csv design.json; do same "$f" "$work/dplain" "$work/d2" "design, 2 ranks"; done
-for h in "$work/dplain"/*.hpp; do same "$(basename "$h")" "$work/dplain" "$work/d2" "design, 2 ranks"; done
+[ -f "$work/d2/design.json" ] && [ -f "$work/d2/report.md" ] || { echo "FAIL: design under 2 ranks wrote no design"; status=1; }
+for f in $(ls -A "$work/plain"); do same "$f" "$work/plain" "$work/d2" "design, 2 ranks"; done
 if [ $status -eq 0 ]; then echo "1 passed, 0 failed"; fi
 exit $status
