@@ -69,5 +69,16 @@ grep -q '"ran": true' "$work/plain/gains.json" || { echo "FAIL: Ipopt did not ru
 "${mpi[@]}" 2 "$exe" design -q "$work/short.yaml" -o "$work/d2" --seed 5 --allow-unflyable
 [ -f "$work/d2/design.json" ] && [ -f "$work/d2/report.md" ] || { echo "FAIL: design under 2 ranks wrote no design"; status=1; }
 for f in $(ls -A "$work/plain"); do same "$f" "$work/plain" "$work/d2" "design, 2 ranks"; done
+# Ranks that do not run in lockstep (here: other seeds, by mpirun's MPMD form) are stopped
+# with a message, and the first rank's output folder is left as it was (not created).
+set +e
+"${mpi[@]}" 1 "$exe" tune -q "$work/short.yaml" -o "$work/apart" --seed 5 : -np 1 "$exe" tune -q "$work/short.yaml" \
+  -o "$work/apart" --seed 6 >"$work/apart.log" 2>&1
+code=$?
+set -e
+if [ $code -eq 0 ] || ! grep -q "lost lockstep" "$work/apart.log" || [ -e "$work/apart" ]; then
+  echo "FAIL: ranks out of lockstep: exit $code, output left: $(ls -A "$work/apart" 2>/dev/null | tr '\n' ' ')"
+  head -5 "$work/apart.log"; status=1
+fi
 if [ $status -eq 0 ]; then echo "1 passed, 0 failed"; fi
 exit $status
