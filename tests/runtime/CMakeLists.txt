@@ -30,7 +30,7 @@ set(ROTORFORGE_RUNTIME_HEADERS
   types vehicle mixer switching command_filter control_filter desired_attitude
   attitude_smc attitude_backstepping position_backstepping gains reference_bounds controller
   rotor_geometry allocation reference_ramp yaw_governor euler_kinematics
-  motor_outputs)
+  motor_outputs rotor_fault_estimator)
 set(standalone_sources)
 foreach(header ${ROTORFORGE_RUNTIME_HEADERS})
   foreach(SCALAR float double)

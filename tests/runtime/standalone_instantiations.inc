@@ -62,3 +62,6 @@ template struct rotorforge::ControllerConfig<Scalar>;
 template struct rotorforge::ControllerDiagnostics<Scalar>;
 template class rotorforge::Controller<Scalar>;
 #endif
+#ifdef ROTORFORGE_RUNTIME_ROTOR_FAULT_ESTIMATOR_HPP
+template class rotorforge::RotorFaultEstimator<Scalar>;
+#endif
