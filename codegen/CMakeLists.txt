@@ -33,6 +33,7 @@ add_library(rotorforge_codegen STATIC
   observer_block.cpp
   observer_from_spec.cpp
   render_header.cpp
+  rotor_observer_block.cpp
   status_bits.cpp
   strict_template.cpp
   ${embedded_cpp})

@@ -54,6 +54,20 @@ struct ObserverDesign {
   int fault_size() const { return E.cols; }
 };
 
+// The all-rotor fault observer (design/lmi/rotor_fault_model.hpp) as designed by
+// `rotorforge design` for the vehicle and the sample period (design/runs/rotor_observer_design.hpp):
+// the runtime FaultObserver<8, 4, 8, 4>'s row-major matrices and the certificate's figures.
+// The header's FaultTolerantController runs exactly these numbers.
+struct RotorObserverBlock {
+  static constexpr int kStates = 8, kFaults = 4;  // and 4 inputs, 8 outputs
+  std::string law = "fast";    // adaptive (49) | fast
+  double sigma = 1.0;          // weight of the fast law [1/s]
+  double sample_period = 0.0;  // [s], the controller's
+  Matrix A, B, C, E, L, GammaF;  // 8x8, 8x4, 8x8, 8x4, 8x8, 4x8
+  double decay_rate = 0.0;       // certified decay rate of the continuous error [1/s]
+  double spectral_radius = 0.0;  // of the sampled error map (< 1)
+};
+
 struct SpecOrigin {
   std::string file;        // as given, or "<built-in paper spec>"
   std::uint64_t hash = 0;  // FNV-1a 64 of the spec text (fnv1a.hpp)
@@ -87,6 +101,7 @@ struct Design {
   double max_tilt = 1.2;           // [rad]
   double min_vertical_acceleration = 0.981;  // [m/s^2]
   std::optional<ObserverDesign> observer;
+  std::optional<RotorObserverBlock> rotor_observer;
   CodegenSettings codegen;
 
   // The runtime configuration this design stands for (what the header's Controller runs).

@@ -9,6 +9,7 @@
 #include "codegen/json_fields.hpp"
 #include "codegen/names.hpp"
 #include "codegen/observer_block.hpp"
+#include "codegen/rotor_observer_block.hpp"
 #include "design/common/text_checks.hpp"
 #include "design/spec/key_table.hpp"
 
@@ -261,6 +262,7 @@ std::string write_design_json(const Design& d) {
   j["vehicle"] = vehicle_json(d.vehicle);
   j["controller"] = controller_json(d);
   if (d.observer) j["observer"] = observer_to_json(*d.observer);
+  if (d.rotor_observer) j["rotor_observer"] = rotor_observer_to_json(*d.rotor_observer);
   Json cg = Json::object();
   cg["namespace"] = d.codegen.name_space;
   cg["scalar"] = d.codegen.scalar;
@@ -273,7 +275,9 @@ Design read_design_json(const std::string& text, const std::string& file) {
   const JsonFields in(file);
   const Json root = in.parse(text);
   if (!root.is_object()) in.fail("(document)", "a design.json is a JSON object");
-  in.only(root, {"format", "format_version", "tool_version", "spec", "vehicle", "controller", "observer", "codegen"}, "");
+  in.only(root, {"format", "format_version", "tool_version", "spec", "vehicle", "controller", "observer", "rotor_observer",
+                 "codegen"},
+          "");
   if (in.string(root, "format", "") != kDesignFormat)
     in.fail("format", std::string("expected \"") + kDesignFormat + "\"; this is not a rotorforge design");
   if (in.integer(root, "format_version", "") != kDesignFormatVersion)
@@ -297,6 +301,12 @@ Design read_design_json(const std::string& text, const std::string& file) {
   d.vehicle = read_vehicle(in, root);
   read_controller(in, root, d);
   if (root.contains("observer")) d.observer = observer_from_json(in.object(root, "observer", ""), in, "observer");
+  if (root.contains("rotor_observer")) {
+    d.rotor_observer = rotor_observer_from_json(in.object(root, "rotor_observer", ""), in, "rotor_observer");
+    // The header runs the observer at the controller's period: one period for both.
+    if (d.rotor_observer->sample_period != d.sample_period)
+      in.fail("rotor_observer.sample_period", "differs from controller.sample_period");
+  }
 
   const Json& cg = in.object(root, "codegen", "");
   in.only(cg, {"namespace", "scalar", "header"}, "codegen");

@@ -3,7 +3,7 @@
 // deterministic (fixed key order, numbers printed so that they parse back to the same
 // double), and read_design_json(write_design_json(d)) gives d back exactly.
 //
-// Layout (format "rotorforge-design", version 1):
+// Layout (format "rotorforge-design", version kDesignFormatVersion):
 //   format, format_version, tool_version,
 //   spec        {file, hash {algorithm: "FNV-1a 64", value: 16 hex digits}}
 //   vehicle     {mass, arm_length, thrust_coefficient, drag_torque_coefficient, inertia[3],
@@ -12,6 +12,7 @@
 //                limits {max_rotor_speed (0: none), max_tilt, min_vertical_acceleration},
 //                gains {<name>: {value, default, min, max, min_exclusive, unit, meaning}}}
 //   observer    (optional; observer_block.hpp)
+//   rotor_observer (optional; rotor_observer_block.hpp)
 //   codegen     {namespace, scalar, header}
 #pragma once
 
@@ -22,9 +23,9 @@
 namespace rotorforge::codegen {
 
 constexpr const char* kDesignFormat = "rotorforge-design";
-constexpr int kDesignFormatVersion = 5;  // 2: rotor layout, limits and robustness terms; 3: motors;
+constexpr int kDesignFormatVersion = 6;  // 2: rotor layout, limits and robustness terms; 3: motors;
                                          // 4: the feedforward filter (gain command_filter.feedforward_frequency);
-                                         // 5: controller.thrust_scaling
+                                         // 5: controller.thrust_scaling; 6: the optional rotor_observer block
 
 std::string write_design_json(const Design& d);
 

@@ -124,6 +124,33 @@ Json settings_group(const Design& d, ScalarType t) {
   return group("Settings (runtime/controller.hpp)", lines);
 }
 
+struct NamedMatrix {
+  const char* name;
+  const char* title;
+  const Matrix* m;
+};
+
+// The observer matrices as the templates print them: one line of literals per row.
+template <std::size_t K>
+Json matrix_list(const NamedMatrix (&mats)[K], ScalarType t) {
+  Json list = Json::array();
+  for (const NamedMatrix& n : mats) {
+    Json rows = Json::array();
+    for (int r = 0; r < n.m->rows; ++r) {
+      std::string entries;
+      for (int c = 0; c < n.m->cols; ++c) entries += (c ? ", " : "") + scalar_literal(n.m->at(r, c), t);
+      entries += ",";
+      rows.push_back(Json{{"entries", entries}});
+    }
+    list.push_back(Json{{"name", n.name},
+                        {"title", std::string(n.title) + ", " + std::to_string(n.m->rows) + " x " +
+                                      std::to_string(n.m->cols)},
+                        {"size", std::to_string(n.m->rows * n.m->cols)},
+                        {"rows", rows}});
+  }
+  return list;
+}
+
 }  // namespace
 
 std::string doc_number(double x) { return Json(x).dump(); }
@@ -135,7 +162,8 @@ std::string include_guard(const std::string& name_space, const std::string& head
 }
 
 Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& runtime,
-                            const std::vector<StatusBit>& status_bits, const std::string& observer_class) {
+                            const std::vector<StatusBit>& status_bits, const std::string& observer_class,
+                            const std::string& rotor_observer_class) {
   Json j = Json::object();
   j["header"] = d.codegen.header;
   j["namespace"] = d.codegen.name_space;
@@ -153,6 +181,8 @@ Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& r
   j["guard"] = include_guard(d.codegen.name_space, d.codegen.header);
   j["runtime_code"] = runtime.code;
   j["observer_class"] = observer_class;
+  j["has_rotor_observer"] = d.rotor_observer.has_value();
+  j["rotor_observer_class"] = rotor_observer_class;
 
   Json includes = Json::array();
   for (const std::string& h : runtime.std_includes) includes.push_back(Json{{"name", h}});
@@ -228,29 +258,33 @@ Json fault_observer_data(const ObserverDesign& o, ScalarType t) {
   j["io_text"] = (o.model == "takeoff" || o.model == "takeoff-printed")
                      ? "Take-off model (58)-(60): y = [z, dz] [m, m/s], u = U4 - g [m/s^2], f the thrust fault [m/s^2]."
                      : "y: the measured outputs of model (44), u: its inputs, f: the faults.";
-  struct Named { const char* name; const char* title; const Matrix* m; };
-  const Named mats[] = {{"kA", "A of (44)", &o.A},
-                        {"kB", "B of (44)", &o.B},
-                        {"kC", "C of (44)", &o.C},
-                        {"kE", "E of (44), the fault distribution", &o.E},
-                        {"kL", "L = P^-1 Y of (52)", &o.L},
-                        {"kGammaF", "Gamma F of the fault law (49)", &o.GammaF}};
-  Json list = Json::array();
-  for (const Named& n : mats) {
-    Json rows = Json::array();
-    for (int r = 0; r < n.m->rows; ++r) {
-      std::string entries;
-      for (int c = 0; c < n.m->cols; ++c) entries += (c ? ", " : "") + scalar_literal(n.m->at(r, c), t);
-      entries += ",";
-      rows.push_back(Json{{"entries", entries}});
-    }
-    list.push_back(Json{{"name", n.name},
-                        {"title", std::string(n.title) + ", " + std::to_string(n.m->rows) + " x " +
-                                      std::to_string(n.m->cols)},
-                        {"size", std::to_string(n.m->rows * n.m->cols)},
-                        {"rows", rows}});
-  }
+  const NamedMatrix mats[] = {{"kA", "A of (44)", &o.A},
+                             {"kB", "B of (44)", &o.B},
+                             {"kC", "C of (44)", &o.C},
+                             {"kE", "E of (44), the fault distribution", &o.E},
+                             {"kL", "L = P^-1 Y of (52)", &o.L},
+                             {"kGammaF", "Gamma F of the fault law (49)", &o.GammaF}};
+  const Json list = matrix_list(mats, t);
   j["matrices"] = list;
+  return j;
+}
+
+Json rotor_observer_data(const RotorObserverBlock& o, ScalarType t) {
+  Json j = Json::object();
+  j["law_text"] = o.law == "fast" ? "fast (PI): df^/dt = -Gamma F (de_y/dt + sigma e_y)"
+                                  : "adaptive (49): df^/dt = -Gamma F e_y";
+  j["law_enum"] = o.law == "fast" ? "rotorforge::FaultLaw::kFast" : "rotorforge::FaultLaw::kAdaptive";
+  j["sample_period"] = scalar_literal(o.sample_period, t);
+  j["sigma"] = scalar_literal(o.sigma, t);
+  j["decay_rate_text"] = doc_number(o.decay_rate);
+  j["spectral_radius_text"] = doc_number(o.spectral_radius);
+  const NamedMatrix mats[] = {{"kA", "A of the all-rotor model (44)", &o.A},
+                             {"kB", "B, the known inputs' distribution", &o.B},
+                             {"kC", "C, every state measured", &o.C},
+                             {"kE", "E, the fault distribution", &o.E},
+                             {"kL", "L = P^-1 Y of (52)", &o.L},
+                             {"kGammaF", "Gamma F of the fault law", &o.GammaF}};
+  j["matrices"] = matrix_list(mats, t);
   return j;
 }
 

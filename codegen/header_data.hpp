@@ -11,12 +11,17 @@
 namespace rotorforge::codegen {
 
 // For templates/controller_header.hpp.in; `observer_class` is the rendered observer part
-// ("" without an observer).
+// ("" without an observer), `rotor_observer_class` the rendered FaultTolerantController
+// ("" without a rotor_observer block).
 Json controller_header_data(const Design& d, ScalarType scalar, const Amalgamation& runtime,
-                            const std::vector<StatusBit>& status_bits, const std::string& observer_class);
+                            const std::vector<StatusBit>& status_bits, const std::string& observer_class,
+                            const std::string& rotor_observer_class);
 
 // For templates/fault_observer.hpp.in.
 Json fault_observer_data(const ObserverDesign& o, ScalarType scalar);
+
+// For templates/fault_tolerant_controller.hpp.in.
+Json rotor_observer_data(const RotorObserverBlock& o, ScalarType scalar);
 
 // The include guard of a header: ROTORFORGE_GENERATED_<namespace>_<HEADER NAME>.
 std::string include_guard(const std::string& name_space, const std::string& header);

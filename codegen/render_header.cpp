@@ -1,11 +1,13 @@
 #include "codegen/render_header.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "codegen/amalgamate.hpp"
 #include "codegen/header_data.hpp"
 #include "codegen/literals.hpp"
 #include "codegen/names.hpp"
+#include "codegen/rotor_observer_block.hpp"
 #include "codegen/status_bits.hpp"
 #include "codegen/strict_template.hpp"
 #include "design/common/errors.hpp"
@@ -66,6 +68,18 @@ void float_problems(const Design& d, const std::string& source) {
   check("controller.boundary_layer", g.boundary_layer);
   check("controller.command_filter.frequency", g.filter_frequency);
   check("controller.command_filter.feedforward_frequency", g.feedforward_frequency);
+  if (d.rotor_observer) {
+    const RotorObserverBlock& o = *d.rotor_observer;
+    check("rotor_observer.sigma", o.sigma);
+    check("rotor_observer.sample_period", o.sample_period);
+    const std::pair<const char*, const Matrix*> mats[] = {{"A", &o.A}, {"B", &o.B}, {"C", &o.C},
+                                                          {"E", &o.E}, {"L", &o.L}, {"GammaF", &o.GammaF}};
+    for (const auto& m : mats)
+      for (int r = 0; r < m.second->rows; ++r)
+        for (int c = 0; c < m.second->cols; ++c)
+          if (const double x = m.second->at(r, c); x != 0.0)
+            check(std::string("rotor_observer.") + m.first + "[" + std::to_string(r) + "][" + std::to_string(c) + "]", x);
+  }
 }
 
 void validate(const Design& d, const std::string& source) {
@@ -75,6 +89,14 @@ void validate(const Design& d, const std::string& source) {
     throw InputError(source, 0, "codegen.scalar", p);
   if (const std::string p = header_name_problem(d.codegen.header); !p.empty())
     throw InputError(source, 0, "codegen.header", p);
+  // The rotor_observer block's sizes and numbers before anything is rendered from it (a
+  // Design need not have come from a checked design.json).
+  if (d.rotor_observer) {
+    const BlockProblem p = rotor_observer_problem(*d.rotor_observer);
+    if (!p.field.empty()) throw InputError(source, 0, p.field, p.what);
+    if (d.rotor_observer->sample_period != d.sample_period)
+      throw InputError(source, 0, "rotor_observer.sample_period", "differs from controller.sample_period");
+  }
   if (d.codegen.scalar == "float") float_problems(d, source);
   if (d.observer && !d.observer->certificate.at("passed").get<bool>())
     throw NoSolution("certificate", "the design's observer failed its certificate (" +
@@ -87,6 +109,7 @@ void validate(const Design& d, const std::string& source) {
 std::vector<std::string> runtime_roots(const Design& d) {
   std::vector<std::string> roots{"runtime/controller.hpp"};
   if (d.observer) roots.push_back("runtime/fault_observer.hpp");
+  if (d.rotor_observer) roots.push_back("runtime/rotor_fault_estimator.hpp");
   return roots;
 }
 
@@ -101,9 +124,15 @@ GeneratedHeader render_header(const Design& d, const std::string& source, const 
       observer_class = render_strict(file_of(files, "templates/fault_observer.hpp.in"),
                                      "templates/fault_observer.hpp.in", fault_observer_data(*d.observer, t));
     }
+    std::string rotor_observer_class;
+    if (d.rotor_observer) {
+      rotor_observer_class =
+          render_strict(file_of(files, "templates/fault_tolerant_controller.hpp.in"),
+                        "templates/fault_tolerant_controller.hpp.in", rotor_observer_data(*d.rotor_observer, t));
+    }
     const std::string text =
         render_strict(file_of(files, "templates/controller_header.hpp.in"), "templates/controller_header.hpp.in",
-                      controller_header_data(d, t, runtime, bits, observer_class));
+                      controller_header_data(d, t, runtime, bits, observer_class, rotor_observer_class));
     return GeneratedHeader{d.codegen.header, text};
   } catch (const std::invalid_argument& e) {
     // A number the scalar type cannot represent (literals.hpp).

@@ -1,6 +1,7 @@
 // The generated header of a design: validates what goes into generated text, amalgamates
 // the runtime, and renders templates/controller_header.hpp.in (and fault_observer.hpp.in
-// when the design has an observer) in strict mode. Deterministic: the same design gives the
+// when the design has an observer, fault_tolerant_controller.hpp.in when it has a
+// rotor_observer block) in strict mode. Deterministic: the same design gives the
 // same bytes (no timestamps, no paths, fixed orders).
 #pragma once
 
@@ -17,7 +18,8 @@ struct GeneratedHeader {
 };
 
 // Throws InputError (file: `source`, the design's origin) for a bad codegen.namespace,
-// codegen.scalar or codegen.header, or a number the scalar type cannot hold, and
+// codegen.scalar or codegen.header, a rotor_observer block of the wrong sizes or with a
+// non-finite number (naming the field), or a number the scalar type cannot hold, and
 // NoSolution("certificate") when the observer's certificate did not pass. `files` holds
 // the templates and runtime headers (default: those embedded in the tool).
 GeneratedHeader render_header(const Design& d, const std::string& source, const FileSet& files);

@@ -177,11 +177,50 @@ runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::stri
   return takeoff_gains(observer::design_observer(p));
 }
 
-std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file) {
+codegen::RotorObserverBlock rotor_observer_block(const runs::RotorObserverDesign& r, double sample_period) {
+  codegen::RotorObserverBlock b;
+  b.law = r.gains.law == FaultLaw::kFast ? "fast" : "adaptive";
+  b.sigma = r.gains.sigma;
+  b.sample_period = sample_period;
+  auto matrix = [](const double* v, int rows, int cols) {
+    codegen::Matrix m;
+    m.rows = rows;
+    m.cols = cols;
+    m.data.assign(v, v + rows * cols);
+    return m;
+  };
+  b.A = matrix(r.gains.A.data(), 8, 8);
+  b.B = matrix(r.gains.B.data(), 8, 4);
+  b.C = matrix(r.gains.C.data(), 8, 8);
+  b.E = matrix(r.gains.E.data(), 8, 4);
+  b.L = matrix(r.gains.L.data(), 8, 8);
+  b.GammaF = matrix(r.gains.gamma_f.data(), 4, 8);
+  b.decay_rate = r.decay_rate;
+  b.spectral_radius = r.spectral_radius;
+  return b;
+}
+
+runs::RotorObserverGains rotor_observer_gains(const codegen::RotorObserverBlock& b) {
+  runs::RotorObserverGains g;
+  std::copy(b.A.data.begin(), b.A.data.end(), g.A.begin());
+  std::copy(b.B.data.begin(), b.B.data.end(), g.B.begin());
+  std::copy(b.C.data.begin(), b.C.data.end(), g.C.begin());
+  std::copy(b.E.data.begin(), b.E.data.end(), g.E.begin());
+  std::copy(b.L.data.begin(), b.L.data.end(), g.L.begin());
+  std::copy(b.GammaF.data.begin(), b.GammaF.data.end(), g.gamma_f.begin());
+  g.sigma = b.sigma;
+  g.law = b.law == "fast" ? FaultLaw::kFast : FaultLaw::kAdaptive;
+  return g;
+}
+
+std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file,
+                                                            std::optional<runs::RotorObserverGains>* rotors) {
   const codegen::Design d = codegen::read_design_json(
       read_bounded(design_file, limits::kMaxDesignJsonBytes, "--design", "kMaxDesignJsonBytes"), design_file);
   s.controller.gains = d.gains;
   s.controller.sample_period = d.sample_period;
+  // The reader checked the block's sizes (8 x 8, 8 x 4, 4 x 8) and its sample period.
+  if (rotors) *rotors = d.rotor_observer ? std::optional(rotor_observer_gains(*d.rotor_observer)) : std::nullopt;
   if (!d.observer) return std::nullopt;
   const codegen::ObserverDesign& o = *d.observer;
   if (o.state_size() != 2 || o.input_size() != 1 || o.output_size() != 2 || o.fault_size() != 1)

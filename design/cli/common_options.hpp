@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "codegen/design.hpp"
 #include "design/lmi/design_observer.hpp"
+#include "design/runs/rotor_observer_design.hpp"
 #include "design/runs/run_scenario.hpp"
 #include "design/spec/spec.hpp"
 
@@ -51,8 +53,16 @@ runs::TakeoffObserverGains takeoff_observer(const spec::Spec& s, const std::stri
 // A design.json flown as shipped (`simulate --design`): its gains and sample period replace
 // the spec's, and its observer, when it has one, is the one the fault scenarios fly, with the
 // very matrices the header bakes in (never designed again). InputError for a malformed file
-// or an observer of other sizes than the take-off observer the fault scenarios fly.
-std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file);
+// or an observer of other sizes than the take-off observer the fault scenarios fly. When
+// `rotors` is given, it receives the design's rotor_observer block (none: nullopt), the
+// all-rotor observer the rotor-loss scenarios then fly instead of designing their own.
+std::optional<runs::TakeoffObserverGains> apply_design_json(spec::Spec& s, const std::string& design_file,
+                                                            std::optional<runs::RotorObserverGains>* rotors = nullptr);
+
+// The all-rotor observer designed for a vehicle and sample period as design.json's
+// rotor_observer block, and the block back in the runtime's arrays (the same numbers).
+codegen::RotorObserverBlock rotor_observer_block(const runs::RotorObserverDesign& r, double sample_period);
+runs::RotorObserverGains rotor_observer_gains(const codegen::RotorObserverBlock& b);
 
 // Runs a scenario; scenarios with a thrust fault fly with the fault observer of the spec's
 // observer block (law overridable by observer_law, "" = the spec's), or with `shipped` when

@@ -31,6 +31,7 @@
 #include "design/observer/observer_selection.hpp"
 #include "design/observer/selection_json.hpp"
 #include "design/runs/plausibility.hpp"
+#include "design/runs/rotor_observer_design.hpp"
 #include "design/cli/design_report.hpp"
 #include "design/report/html_report.hpp"
 #include "design/tuning/progress_line.hpp"
@@ -173,6 +174,19 @@ void register_design(CLI::App& app, GlobalOptions& g) {
         s, gains, shipped == runs::ControllerKind::kBackstepping ? AttitudeLaw::kBackstepping : AttitudeLaw::kSlidingMode);
     if (obs) d.observer = codegen::observer_design_block(*obs, s.controller.sample_period);
     if (selection) d.observer->selection = observer::selection_to_json(*selection);
+    // The all-rotor fault observer of the vehicle and sample period (the one the rotor-loss
+    // scenarios fly), shipped so that the header can fly fault-tolerant.
+    try {
+      const runs::RotorObserverDesign& rotors = runs::rotor_observer_for(s.vehicle, s.controller.sample_period);
+      d.rotor_observer = rotor_observer_block(rotors, s.controller.sample_period);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "[3/5] generate: all-rotor observer certified, decay rate %.4g 1/s, sampled "
+                    "spectral radius %.6g", rotors.decay_rate, rotors.spectral_radius);
+      say(buf);
+    } catch (const NoSolution& e) {
+      say(std::string("[3/5] generate: no all-rotor observer for this vehicle (") + e.what() +
+          "); the header has no FaultTolerantController");
+    }
     const codegen::OutputFiles files = codegen::generated_files(d, s.file, true);
     for (const auto& [name, content] : files) out.stage(name, content);
     rep.design_files = files;

@@ -42,8 +42,11 @@ void register_simulate(CLI::App& app, GlobalOptions& g) {
       throw InputError("", 0, "--design", "--design carries its own observer; --observer-law cannot change it");
     spec::Spec s = load_spec_with_gains(o->spec, o->gains);
     std::optional<runs::TakeoffObserverGains> shipped;
-    if (!o->design.empty()) shipped = apply_design_json(s, o->design);
+    std::optional<runs::RotorObserverGains> shipped_rotors;
+    if (!o->design.empty()) shipped = apply_design_json(s, o->design, &shipped_rotors);
     runs::RunOptions ro;
+    // The rotor-loss scenarios fly the design's all-rotor observer as shipped.
+    if (shipped_rotors) ro.rotor_observer = &*shipped_rotors;
     ro.controller = runs::parse_controller_kind(o->controller, "--controller");
     ro.plant = o->plant.empty() ? s.plant : parse_plant(o->plant);
     std::vector<sim::InputSample> inputs;

@@ -76,9 +76,11 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains
   }
   const ControllerConfig<double> cfg = controller_config(spec, gains, scenario, opt);
   if (scenario.rotor_loss.active()) {
-    // The all-rotor observer is the vehicle's own (designed here, once per vehicle).
-    RotorFaultController ctrl(cfg, rotor_observer_for(spec.vehicle, cfg.sample_period).gains,
-                              scenario.fault_compensation);
+    // The all-rotor observer is a shipped design's, or else the vehicle's own (designed here,
+    // once per vehicle).
+    const RotorObserverGains& gains =
+        opt.rotor_observer ? *opt.rotor_observer : rotor_observer_for(spec.vehicle, cfg.sample_period).gains;
+    RotorFaultController ctrl(cfg, gains, scenario.fault_compensation);
     if (!ctrl.configured())
       throw InputError(spec.file, 0, "scenarios", "the all-rotor fault observer could not be configured");
     return sim::simulate(scenario, spec.vehicle, ctrl, so);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "design/runs/observed_controller.hpp"
+#include "design/runs/rotor_fault_controller.hpp"
 #include "design/sim/input_replay.hpp"
 #include "design/sim/simulator.hpp"
 #include "design/spec/spec.hpp"
@@ -28,6 +29,9 @@ struct RunOptions {
   const std::vector<sim::InputSample>* inputs = nullptr;  // for kOpenLoop
   // When set, the controller flies with this fault observer (scenarios with a fault).
   const TakeoffObserverGains* observer = nullptr;
+  // When set, the rotor-loss scenarios fly with this all-rotor observer (a design's
+  // rotor_observer block) instead of the one designed for the spec's vehicle.
+  const RotorObserverGains* rotor_observer = nullptr;
   // When set, the plant's rotors lag with this time constant [s] (0: none) instead of the
   // spec's (plant.motor_lag, vehicle.motor_time_constant): a campaign draw's. The controller
   // is the spec's either way.

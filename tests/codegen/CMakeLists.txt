@@ -16,19 +16,38 @@ rotorforge_generate_controller(gen_alt SPEC ${CMAKE_CURRENT_SOURCE_DIR}/alt_gain
 rotorforge_generate_controller(gen_paper_redo DESIGN ${gen_paper_double_DESIGN} NAMESPACE paper_double
                                HEADER paper_double.hpp)
 add_dependencies(gen_paper_redo_generate gen_paper_double_generate)
+# The paper design with the all-rotor observer block `rotorforge design` ships, and its
+# headers (the FaultTolerantController), double and float.
+add_executable(rotorforge_with_rotor_observer with_rotor_observer.cpp)
+target_link_libraries(rotorforge_with_rotor_observer PRIVATE rotorforge_cli)
+target_include_directories(rotorforge_with_rotor_observer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(rotorforge_with_rotor_observer PRIVATE ${ROTORFORGE_WARNINGS})
+set(rotor_design ${CMAKE_CURRENT_BINARY_DIR}/rotor_design/design.json)
+add_custom_command(
+  OUTPUT ${rotor_design}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/rotor_design
+  COMMAND rotorforge_with_rotor_observer ${gen_paper_double_DESIGN} ${rotor_design}
+  DEPENDS rotorforge_with_rotor_observer ${gen_paper_double_DESIGN}
+  COMMENT "Adding the all-rotor observer to the paper design"
+  VERBATIM)
+rotorforge_generate_controller(gen_rotor_double DESIGN ${rotor_design} NAMESPACE rotor_double SCALAR double
+                               HEADER rotor_double.hpp)
+rotorforge_generate_controller(gen_rotor_float DESIGN ${rotor_design} NAMESPACE rotor_float SCALAR float
+                               HEADER rotor_float.hpp)
 
 add_executable(rotorforge_codegen_tests
   amalgamate_test.cpp
   design_file_test.cpp
   equivalence_test.cpp
+  fault_tolerant_test.cpp
   generate_cli_test.cpp
   header_numbers_test.cpp
   header_text_test.cpp
   literals_test.cpp
   names_test.cpp
   strict_template_test.cpp)
-target_link_libraries(rotorforge_codegen_tests PRIVATE rotorforge_codegen rotorforge_runs rotorforge_lmi
-                      gen_paper_double gen_paper_float GTest::gtest_main)
+target_link_libraries(rotorforge_codegen_tests PRIVATE rotorforge_codegen rotorforge_runs rotorforge_lmi rotorforge_cli
+                      gen_paper_double gen_paper_float gen_rotor_double gen_rotor_float GTest::gtest_main)
 target_include_directories(rotorforge_codegen_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorforge_codegen_tests PRIVATE ${ROTORFORGE_WARNINGS})
 target_compile_definitions(rotorforge_codegen_tests PRIVATE
@@ -37,7 +56,9 @@ target_compile_definitions(rotorforge_codegen_tests PRIVATE
   PAPER_DOUBLE_HEADER="${gen_paper_double_HEADER}"
   PAPER_DOUBLE_DESIGN="${gen_paper_double_DESIGN}"
   PAPER_FLOAT_HEADER="${gen_paper_float_HEADER}"
-  PAPER_REDO_HEADER="${gen_paper_redo_HEADER}")
+  PAPER_REDO_HEADER="${gen_paper_redo_HEADER}"
+  ROTOR_DOUBLE_HEADER="${gen_rotor_double_HEADER}"
+  ROTOR_DESIGN="${rotor_design}")
 add_dependencies(rotorforge_codegen_tests rotorforge gen_paper_redo)
 gtest_discover_tests(rotorforge_codegen_tests PROPERTIES TIMEOUT 120)
 
@@ -59,16 +80,19 @@ gtest_discover_tests(rotorforge_codegen_two_namespaces)
 # Compile matrix: each generated header alone (no include path but its own folder), as
 # C++14 and C++17, with the flags the header contract promises. A failure fails the build.
 set(matrix_targets)
-foreach(entry "gen_paper_double;paper_double;1" "gen_paper_float;paper_float;1" "gen_alt;alt_ctrl;0")
+foreach(entry "gen_paper_double;paper_double;1;0" "gen_paper_float;paper_float;1;0" "gen_alt;alt_ctrl;0;0"
+              "gen_rotor_double;rotor_double;1;1" "gen_rotor_float;rotor_float;1;1")
   list(GET entry 0 gen)
   list(GET entry 1 ns)
   list(GET entry 2 has_observer)
+  list(GET entry 3 has_rotor_observer)
   foreach(std 14 17)
     set(t ${gen}_compile_cxx${std})
     add_library(${t} OBJECT compile_check.cpp)
     target_link_libraries(${t} PRIVATE ${gen})
     target_compile_definitions(${t} PRIVATE GENERATED_HEADER="${ns}.hpp" GENERATED_NAMESPACE=${ns}
-                                            GENERATED_HAS_OBSERVER=${has_observer})
+                                            GENERATED_HAS_OBSERVER=${has_observer}
+                                            GENERATED_HAS_ROTOR_OBSERVER=${has_rotor_observer})
     set_target_properties(${t} PROPERTIES CXX_STANDARD ${std} CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
     target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror -fno-exceptions -fno-rtti)
     list(APPEND matrix_targets ${t})

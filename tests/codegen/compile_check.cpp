@@ -28,6 +28,17 @@ std::uint32_t exercise() {
   obs.reset();
   bits |= obs.fault_estimate()[0] > dt ? 1u : 0u;
 #endif
+#if GENERATED_HAS_ROTOR_OBSERVER
+  FaultTolerantController ftc;
+  ftc.set_compensation(false);
+  ftc.set_compensation(true);
+  const Command f = ftc.update(x, r);
+  bits |= ftc.input_fault_estimates()[3] > dt ? 2u : 0u;
+  bits |= ftc.compensation() ? 4u : 0u;
+  bits |= ftc.motor_outputs(f).command[0] > dt ? 8u : 0u;
+  bits |= FaultTolerantController::kSamplePeriod > dt ? 16u : 0u;
+  ftc.reset();
+#endif
   return bits + (c.rotor_speed_squared[0] > *dt_address + dt ? 1u : 0u);
 }
 

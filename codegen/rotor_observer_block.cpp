@@ -1,0 +1,109 @@
+#include "codegen/rotor_observer_block.hpp"
+
+#include <cmath>
+
+#include "codegen/observer_block.hpp"
+
+namespace rotorforge::codegen {
+
+namespace {
+
+constexpr int kN = RotorObserverBlock::kStates;
+constexpr int kR = RotorObserverBlock::kFaults;
+
+struct Shape {
+  const char* key;
+  int rows, cols;
+  const char* why;
+};
+
+// The sizes of FaultObserver<8, 4, 8, 4> (runtime/fault_observer.hpp): 8 states
+// [phi, dphi, theta, dtheta, psi, dpsi, z, dz], 4 inputs, the 8 states measured, 4 faults.
+const Shape kShapes[] = {{"A", kN, kN, "8 states"},         {"B", kN, kR, "8 states x 4 inputs"},
+                         {"C", kN, kN, "8 outputs x 8 states"}, {"E", kN, kR, "8 states x 4 faults"},
+                         {"L", kN, kN, "8 states x 8 outputs, (52)"},
+                         {"GammaF", kR, kN, "4 faults x 8 outputs, Gamma F of the fault law"}};
+
+const Matrix& matrix_of(const RotorObserverBlock& o, const std::string& key) {
+  if (key == "A") return o.A;
+  if (key == "B") return o.B;
+  if (key == "C") return o.C;
+  if (key == "E") return o.E;
+  if (key == "L") return o.L;
+  return o.GammaF;
+}
+
+Matrix& matrix_of(RotorObserverBlock& o, const std::string& key) {
+  return const_cast<Matrix&>(matrix_of(static_cast<const RotorObserverBlock&>(o), key));
+}
+
+std::string size_text(int rows, int cols) { return std::to_string(rows) + " x " + std::to_string(cols); }
+
+}  // namespace
+
+Json rotor_observer_to_json(const RotorObserverBlock& o) {
+  Json j = Json::object();
+  j["law"] = o.law;
+  j["sigma"] = o.sigma;
+  j["sample_period"] = o.sample_period;
+  for (const Shape& s : kShapes) j[s.key] = matrix_to_json(matrix_of(o, s.key));
+  Json cert = Json::object();
+  cert["decay_rate"] = o.decay_rate;
+  cert["spectral_radius"] = o.spectral_radius;
+  j["certificate"] = cert;
+  return j;
+}
+
+RotorObserverBlock rotor_observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
+  in.only(block, {"law", "sigma", "sample_period", "A", "B", "C", "E", "L", "GammaF", "certificate"}, path);
+  RotorObserverBlock o;
+  o.law = in.string(block, "law", path);
+  if (o.law != "adaptive" && o.law != "fast")
+    in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + o.law + "`");
+  o.sigma = in.number(block, "sigma", path);
+  if (!(o.sigma > 0)) in.fail(JsonFields::child(path, "sigma"), "must be positive");
+  o.sample_period = in.number(block, "sample_period", path);
+  if (!(o.sample_period > 0)) in.fail(JsonFields::child(path, "sample_period"), "must be positive");
+  for (const Shape& s : kShapes) {
+    const std::string field = JsonFields::child(path, s.key);
+    Matrix m = matrix_from_json(in.field(block, s.key, path), in, field);
+    if (m.rows != s.rows || m.cols != s.cols)
+      in.fail(field, "expected " + size_text(s.rows, s.cols) + " (" + s.why + "), got " + size_text(m.rows, m.cols));
+    matrix_of(o, s.key) = std::move(m);
+  }
+  const std::string cp = JsonFields::child(path, "certificate");
+  const Json& cert = in.object(block, "certificate", path);
+  in.only(cert, {"decay_rate", "spectral_radius"}, cp);
+  o.decay_rate = in.number(cert, "decay_rate", cp);
+  if (!(o.decay_rate > 0)) in.fail(JsonFields::child(cp, "decay_rate"), "must be positive (a certified decay rate)");
+  o.spectral_radius = in.number(cert, "spectral_radius", cp);
+  if (!(o.spectral_radius >= 0 && o.spectral_radius < 1))
+    in.fail(JsonFields::child(cp, "spectral_radius"), "must be in [0, 1) (a stable sampled observer)");
+  return o;
+}
+
+BlockProblem rotor_observer_problem(const RotorObserverBlock& o) {
+  const std::string p = "rotor_observer";
+  if (o.law != "adaptive" && o.law != "fast") return {p + ".law", "expected adaptive or fast"};
+  if (!(o.sigma > 0) || !std::isfinite(o.sigma)) return {p + ".sigma", "must be positive and finite"};
+  if (!(o.sample_period > 0) || !std::isfinite(o.sample_period))
+    return {p + ".sample_period", "must be positive and finite"};
+  for (const Shape& s : kShapes) {
+    const Matrix& m = matrix_of(o, s.key);
+    const std::string field = p + "." + s.key;
+    if (m.rows != s.rows || m.cols != s.cols || m.data.size() != static_cast<std::size_t>(s.rows * s.cols))
+      return {field, "expected " + size_text(s.rows, s.cols) + " (" + s.why + "), got " + size_text(m.rows, m.cols)};
+    for (std::size_t i = 0; i < m.data.size(); ++i)
+      if (!std::isfinite(m.data[i]))
+        return {JsonFields::element(JsonFields::element(field, i / static_cast<std::size_t>(s.cols)),
+                                    i % static_cast<std::size_t>(s.cols)),
+                "expected a finite number"};
+  }
+  if (!(o.decay_rate > 0) || !std::isfinite(o.decay_rate))
+    return {p + ".certificate.decay_rate", "must be positive (a certified decay rate)"};
+  if (!(o.spectral_radius >= 0 && o.spectral_radius < 1))
+    return {p + ".certificate.spectral_radius", "must be in [0, 1) (a stable sampled observer)"};
+  return {};
+}
+
+}  // namespace rotorforge::codegen
