@@ -139,6 +139,35 @@ TEST(CliDesign, BuiltinSpecWritesEveryFileAndTheReportHoldsTheMetricsTable) {
   // Staging leftovers never remain.
   for (const auto& e : fs::directory_iterator(d.path() / "out"))
     EXPECT_NE(e.path().filename().string().rfind(".rotorforge-staging", 0), 0u) << e.path();
+  // The all-rotor observer ships: design.json's rotor_observer block, the header's
+  // FaultTolerantController.
+  const nlohmann::json j = nlohmann::json::parse(design);
+  ASSERT_TRUE(j.contains("rotor_observer"));
+  EXPECT_EQ(j["rotor_observer"]["L"].size(), 8u);
+  EXPECT_GT(j["rotor_observer"]["certificate"]["decay_rate"].get<double>(), 0.0);
+  EXPECT_NE(read_file(d.path() / "out/paper_bsmc.hpp").find("class FaultTolerantController"), std::string::npos);
+  // and `simulate --design` flies the rotor loss with the block as shipped: a block with a
+  // hundred times slower learning rate (Gamma F / 100) is what flies when given
+  const std::string loss = "-q simulate --scenario helix-rotor1-loss-40-ftc --design ";
+  const CliResult shipped = run_cli(loss + d.str() + "/out/design.json -o " + d.str() + "/shipped");
+  ASSERT_EQ(shipped.code, 0) << shipped.err;
+  nlohmann::json slow = j;
+  for (auto& row : slow["rotor_observer"]["GammaF"])
+    for (auto& g : row) g = g.get<double>() / 100.0;
+  const fs::path slow_file = d.write("slow.json", slow.dump(2));
+  ASSERT_EQ(run_cli(loss + slow_file.string() + " -o " + d.str() + "/slow").code, 0);
+  auto rms = [&](const char* dir) {
+    return nlohmann::json::parse(read_file(d.path() / dir / "metrics.json"))["rms_position_error"].get<double>();
+  };
+  EXPECT_GT(rms("slow"), rms("shipped"));
+  // and a block of the wrong size is a bad input naming the field, nothing written
+  nlohmann::json bad = j;
+  bad["rotor_observer"]["L"].erase(0);
+  const CliResult refused =
+      run_cli(loss + d.write("bad.json", bad.dump(2)).string() + " -o " + d.str() + "/bad");
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.err.find("rotor_observer.L"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(d.path() / "bad"));
 }
 
 TEST(CliDesign, TypoInASpecKeyIsRejectedWithSuggestionAndLineAndNothingIsWritten) {
