@@ -181,8 +181,24 @@ Json controller_header_data(const Design& d, ScalarType t, const Amalgamation& r
   j["guard"] = include_guard(d.codegen.name_space, d.codegen.header);
   j["runtime_code"] = runtime.code;
   j["observer_class"] = observer_class;
-  j["has_rotor_observer"] = d.rotor_observer.has_value();
   j["rotor_observer_class"] = rotor_observer_class;
+  // The class's API in the top comment: placed by a variable, not a section, so that a design
+  // without the block gives its header unchanged (a false section leaves an empty line).
+  j["rotor_api_comment"] =
+      d.rotor_observer
+          ? "//   class FaultTolerantController {      // Controller + the all-rotor fault observer\n"
+            "//    public:\n"
+            "//     static constexpr Scalar kSamplePeriod;  // as Controller's\n"
+            "//     FaultTolerantController() noexcept;  void reset() noexcept;\n"
+            "//     // Controller::update with every input-fault estimate subtracted (compensation on)\n"
+            "//     Command update(const Scalar (&x)[12], const Reference& r) noexcept;\n"
+            "//     // f1..f3 [rad/s^2] on U1..U3, f4 [m/s^2] the vertical acceleration fault\n"
+            "//     const Scalar* input_fault_estimates() const noexcept;\n"
+            "//     void set_compensation(bool on) noexcept;  // off: the observer only watches\n"
+            "//     bool compensation() const noexcept;\n"
+            "//     MotorOutputs motor_outputs(const Command& c) const noexcept;\n"
+            "//   };\n"
+          : "";
 
   Json includes = Json::array();
   for (const std::string& h : runtime.std_includes) includes.push_back(Json{{"name", h}});

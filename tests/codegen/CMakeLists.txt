@@ -58,6 +58,7 @@ target_compile_definitions(rotorforge_codegen_tests PRIVATE
   PAPER_FLOAT_HEADER="${gen_paper_float_HEADER}"
   PAPER_REDO_HEADER="${gen_paper_redo_HEADER}"
   ROTOR_DOUBLE_HEADER="${gen_rotor_double_HEADER}"
+  ROTOR_FLOAT_HEADER="${gen_rotor_float_HEADER}"
   ROTOR_DESIGN="${rotor_design}")
 add_dependencies(rotorforge_codegen_tests rotorforge gen_paper_redo)
 gtest_discover_tests(rotorforge_codegen_tests PROPERTIES TIMEOUT 120)

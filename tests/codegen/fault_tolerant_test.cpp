@@ -5,11 +5,14 @@
 // float header stays within a stated bound of it.
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <type_traits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -173,6 +176,54 @@ TEST(FaultTolerantHeader, WithoutTheBlockTheHeaderHasNoFaultTolerantController) 
   // and without it the text is byte for byte the header generated at build time from the
   // same design (paper_double.hpp, which never had a block)
   EXPECT_EQ(plain, ftc_slurp(PAPER_DOUBLE_HEADER));
+  // and the template's two places of the class give nothing without the block, not even an
+  // empty line: rendering with them cut out of the template gives the same bytes
+  codegen::FileSet files = codegen::embedded_files();
+  std::string& t = files.at("templates/controller_header.hpp.in");
+  for (const std::string tag : {"{{rotor_api_comment}}", "{{rotor_observer_class}}"}) {
+    const std::size_t at = t.find(tag);
+    ASSERT_NE(at, std::string::npos) << tag;
+    t.erase(at, tag.size());
+  }
+  EXPECT_EQ(codegen::render_header(without, "design.json", files).text, plain);
+}
+
+// The numbers of `static constexpr Scalar <name>[<size>] = { ... };` in a header's
+// RotorObserverConstants, parsed as the compiler would (strtod, or strtof for the f suffix).
+template <class S>
+std::vector<S> ftc_baked(const std::string& header, const std::string& name) {
+  const std::size_t block = header.find("struct RotorObserverConstants");
+  const std::size_t at = header.find("static constexpr Scalar " + name + "[", block);
+  std::vector<S> out;
+  if (block == std::string::npos || at == std::string::npos) return out;
+  const std::size_t open = header.find('{', at), close = header.find("};", at);
+  std::istringstream entries(header.substr(open + 1, close - open - 1));
+  for (std::string item; std::getline(entries, item, ',');) {
+    const std::size_t first = item.find_first_not_of(" \n");
+    if (first == std::string::npos) continue;
+    const char* text = item.c_str() + first;
+    if constexpr (std::is_same_v<S, float>) out.push_back(std::strtof(text, nullptr));
+    else out.push_back(std::strtod(text, nullptr));
+  }
+  return out;
+}
+
+TEST(FaultTolerantHeader, EveryBakedMatrixEntryParsesBackToTheDesignsBits) {
+  const codegen::RotorObserverBlock& o = *ftc_design().rotor_observer;
+  const std::string dbl = ftc_slurp(ROTOR_DOUBLE_HEADER), flt = ftc_slurp(ROTOR_FLOAT_HEADER);
+  const std::pair<const char*, const codegen::Matrix*> mats[] = {{"kA", &o.A}, {"kB", &o.B}, {"kC", &o.C},
+                                                                 {"kE", &o.E}, {"kL", &o.L}, {"kGammaF", &o.GammaF}};
+  for (const auto& [name, m] : mats) {
+    const std::vector<double> d = ftc_baked<double>(dbl, name);
+    const std::vector<float> f = ftc_baked<float>(flt, name);
+    ASSERT_EQ(d.size(), m->data.size()) << name;
+    ASSERT_EQ(f.size(), m->data.size()) << name;
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      EXPECT_EQ(std::memcmp(&d[i], &m->data[i], sizeof(double)), 0) << name << "[" << i << "]";
+      const float nearest = static_cast<float>(m->data[i]);
+      EXPECT_EQ(std::memcmp(&f[i], &nearest, sizeof(float)), 0) << name << "[" << i << "]";
+    }
+  }
 }
 
 TEST(FaultTolerantHeader, TheBlockRoundTripsThroughDesignJsonBitForBit) {
