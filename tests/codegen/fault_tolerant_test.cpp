@@ -124,6 +124,37 @@ TEST(FaultTolerantHeader, TheShippedBlockIsTheObserverTheDesignSideDesignsForThe
   EXPECT_LT(d.rotor_observer->spectral_radius, 1.0);
 }
 
+TEST(FaultTolerantHeader, ANonFiniteStateIsIgnoredByTheObserverAndResetClearsTheEstimates) {
+  // GIVEN the generated class after 2 s of the compensated rotor loss (estimates non-zero)
+  const spec::Spec& s = ftc_spec();
+  sim::Scenario sc = ftc_loss_scenario();
+  sc.rotor_loss.time = 0.5;
+  sc.duration = 2.0;
+  struct Flown {
+    rotor_double::FaultTolerantController ctrl;
+    Command<double> update(const double (&x)[12], const Reference<double>& r) {
+      return in_the_loop::to_simulator(ctrl.update(x, rotorforge::reference_cast<rotor_double::Reference>(r)));
+    }
+  } f;
+  (void)sim::simulate(sc, s.vehicle, f, runs::simulation_options(s, runs::RunOptions{}));
+  double before[4];
+  for (int i = 0; i < 4; ++i) before[i] = f.ctrl.input_fault_estimates()[i];
+  ASSERT_GT(std::fabs(before[3]), 0.0);
+  // WHEN a state with a NaN arrives
+  double x[12] = {};
+  x[kZ] = 1.0;
+  x[kTheta] = std::nan("");
+  const rotor_double::Command c = f.ctrl.update(x, rotor_double::Reference{});
+  // THEN the command is the safe one, and the estimates hold, finite
+  EXPECT_NE(c.status & rotor_double::kStatusNonFiniteInput, 0u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(f.ctrl.input_fault_estimates()[i], before[i]) << i;
+  // and reset() clears them, keeping the compensation setting
+  f.ctrl.set_compensation(false);
+  f.ctrl.reset();
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(f.ctrl.input_fault_estimates()[i], 0.0) << i;
+  EXPECT_FALSE(f.ctrl.compensation());
+}
+
 // The float header's RMS position error on the compensated rotor loss stays within 0.1 mm
 // of the double header's (the bound of the plain controller's float test, equivalence_test.cpp).
 constexpr double kFtcFloatRmsBound = 1e-4;
