@@ -49,6 +49,22 @@ rotorforge_generate_controller(target_broken DESIGN ${broken_design}
                                NAMESPACE target_ctrl SCALAR float HEADER target_ctrl.hpp)
 
 # examples/firmware_loop's header, as the example generates it (namespace quad, float).
+# The same design with the all-rotor observer block (tests/codegen's helper), for the
+# FaultTolerantController's cost in bench/target_cost.sh.
+set(ftc_header_dir "")
+set(ftc_generate "")
+if(TARGET rotorforge_with_rotor_observer)
+  set(ftc_design ${CMAKE_CURRENT_BINARY_DIR}/ftc_design.json)
+  add_custom_command(OUTPUT ${ftc_design}
+                     COMMAND rotorforge_with_rotor_observer ${target_paper_DESIGN} ${ftc_design}
+                     DEPENDS rotorforge_with_rotor_observer ${target_paper_DESIGN}
+                     COMMENT "target test: design with the all-rotor observer")
+  rotorforge_generate_controller(target_ftc DESIGN ${ftc_design}
+                                 NAMESPACE target_ctrl SCALAR float HEADER target_ctrl.hpp)
+  get_filename_component(ftc_header_dir ${target_ftc_HEADER} DIRECTORY)
+  set(ftc_generate target_ftc_generate)
+endif()
+
 set(firmware_loop_dir ${PROJECT_SOURCE_DIR}/examples/firmware_loop)
 rotorforge_generate_controller(quad SPEC ${firmware_loop_dir}/quad.yaml SCALAR float)
 get_filename_component(firmware_loop_header_dir ${quad_HEADER} DIRECTORY)
@@ -94,9 +110,10 @@ ExternalProject_Add(target_firmware
              -DHEADER_DIR=${header_dir} -DBROKEN_HEADER_DIR=${broken_header_dir}
              -DREPLAY_DATA=${replay_data} -DFIXED_TRIG=${CMAKE_CURRENT_SOURCE_DIR}/fixed_trig.c
              -DFIRMWARE_LOOP_DIR=${firmware_loop_dir} -DFIRMWARE_LOOP_HEADER_DIR=${firmware_loop_header_dir}
+             -DFTC_HEADER_DIR=${ftc_header_dir}
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
-  DEPENDS target_paper_generate target_broken_generate target_replay_data quad_generate)
+  DEPENDS target_paper_generate target_broken_generate target_replay_data quad_generate ${ftc_generate})
 add_custom_target(rotorforge_target_tests ALL
                   DEPENDS target_firmware compare_target compare_target_fixed qemu_insn_count)
 

@@ -3,6 +3,8 @@
 # project of the main build). Inputs:
 #   HEADER_DIR         folder of the generated float header target_ctrl.hpp (namespace target_ctrl)
 #   BROKEN_HEADER_DIR  the same from a spec with one gain changed (the test of the test)
+#   FTC_HEADER_DIR     optional: the same design with the all-rotor observer block (its header
+#                      has a FaultTolerantController)
 #   REPLAY_DATA        the replay table written by record_replay
 #   FIXED_TRIG         tests/target/fixed_trig.c, the trigonometry shared with the host
 #   FIRMWARE_LOOP_DIR, FIRMWARE_LOOP_HEADER_DIR  examples/firmware_loop and its generated quad.hpp
@@ -10,6 +12,7 @@
 #   replay.elf         the replay with newlib's libm
 #   replay_fixed.elf   the replay with fixed_trig.c in place of libm's functions
 #   replay_broken.elf  the replay of the broken header
+#   replay_ftc.elf     the replay through the FaultTolerantController (with FTC_HEADER_DIR)
 #   update_only.elf    control_step alone, for the code size of everything update() reaches
 #   firmware_loop.elf  examples/firmware_loop (target_main.cpp) with this project's start-up
 cmake_minimum_required(VERSION 3.16)
@@ -36,6 +39,12 @@ endfunction()
 replay_program(replay ${HEADER_DIR})
 replay_program(replay_fixed ${HEADER_DIR} ${FIXED_TRIG})
 replay_program(replay_broken ${BROKEN_HEADER_DIR})
+# The replay through the FaultTolerantController (a header with the all-rotor observer), for
+# bench/target_cost.sh's instruction count; no test compares its commands.
+if(FTC_HEADER_DIR)
+  replay_program(replay_ftc ${FTC_HEADER_DIR})
+  target_compile_definitions(replay_ftc PRIVATE REPLAY_CONTROLLER=target_ctrl::FaultTolerantController)
+endif()
 
 add_executable(update_only update_only.cpp)
 set_target_properties(update_only PROPERTIES SUFFIX .elf)

@@ -21,7 +21,13 @@ extern "C" __attribute__((noinline, used)) void rf_mark() { __asm__ volatile("" 
 
 namespace {
 
-target_ctrl::Controller g_controller;
+// The class replayed: the Controller, or (replay_ftc.elf, for the cost figures of
+// bench/target_cost.sh only) the FaultTolerantController of a header with the all-rotor
+// observer, whose update() has the same signature.
+#ifndef REPLAY_CONTROLLER
+#define REPLAY_CONTROLLER target_ctrl::Controller
+#endif
+REPLAY_CONTROLLER g_controller;
 
 // The call measured: one control step, out of line so that its frame counts.
 __attribute__((noinline)) target_ctrl::Command control_step(const float (&x)[12],
