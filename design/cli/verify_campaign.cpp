@@ -95,18 +95,14 @@ void refuse_launch_without_mpi(const verify::ProcessGroup& group, const std::str
 
 namespace {
 
-// main()'s exit code for a failure.
-int exit_code_of(const std::exception_ptr& e) {
+// main()'s exit code for a failure: CLI11's own usage errors carry theirs.
+int cli_exit_code_of(const std::exception_ptr& e) {
   try {
     std::rethrow_exception(e);
   } catch (const CLI::RuntimeError& x) {
     return x.get_exit_code();
-  } catch (const InputError&) {
-    return 2;
-  } catch (const NoSolution&) {
-    return 1;
   } catch (...) {
-    return 3;
+    return exit_code_of(e);
   }
 }
 
@@ -125,7 +121,7 @@ void on_first_rank(const verify::ProcessGroup& group, const std::function<void()
       failed = std::current_exception();
     }
   }
-  const std::vector<double> codes = group.all_gather({failed ? static_cast<double>(exit_code_of(failed)) : 0.0});
+  const std::vector<double> codes = group.all_gather({failed ? static_cast<double>(cli_exit_code_of(failed)) : 0.0});
   if (failed) std::rethrow_exception(failed);
   if (codes.front() != 0) throw CLI::RuntimeError(static_cast<int>(codes.front()));
 }

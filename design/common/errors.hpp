@@ -4,6 +4,7 @@
 //                  tuning never stable, certificate failed).
 #pragma once
 
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -43,5 +44,19 @@ class NoSolution : public std::runtime_error {
  private:
   std::string stage_;
 };
+
+// main()'s exit code for a failure caught as e: 2 for an InputError, 1 for a NoSolution, 3 for
+// anything else (ranks that must all exit with the failing rank's code agree on it this way).
+inline int exit_code_of(const std::exception_ptr& e) noexcept {
+  try {
+    std::rethrow_exception(e);
+  } catch (const InputError&) {
+    return 2;
+  } catch (const NoSolution&) {
+    return 1;
+  } catch (...) {
+    return 3;
+  }
+}
 
 }  // namespace rotorforge

@@ -32,18 +32,6 @@ void append_points_fingerprint(const std::vector<std::vector<double>>& xs, std::
   out.push_back(static_cast<double>(h & 0xffffffffULL));
 }
 
-// The exit code main() gives the failure (0 success, 1 no answer, 2 bad input, 3 other).
-int failure_exit_code(const std::exception_ptr& e) {
-  try {
-    std::rethrow_exception(e);
-  } catch (const InputError&) {
-    return 2;
-  } catch (const NoSolution&) {
-    return 1;
-  } catch (...) {
-    return 3;
-  }
-}
 
 std::string evaluation_failure_text(const std::exception_ptr& e) {
   try {
@@ -101,7 +89,7 @@ std::vector<PointResult> Evaluator::evaluate_batch(const std::vector<std::vector
       const std::exception_ptr e = std::current_exception();
       std::cerr << "rotorforge: rank " << group_.rank() << " of " << group_.size()
                 << " failed in a tuning evaluation: " << evaluation_failure_text(e) << "; stopping every rank\n";
-      group_.abort(failure_exit_code(e));
+      group_.abort(exit_code_of(e));
     }
     // This rank's block: the fingerprint of the points, then its runs in job order.
     std::vector<double> mine;
