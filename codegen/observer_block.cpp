@@ -53,6 +53,18 @@ Json observer_to_json(const ObserverDesign& o) {
   return j;
 }
 
+ObserverLawFields observer_law_from_json(const Json& block, const JsonFields& in, const std::string& path) {
+  ObserverLawFields f;
+  f.law = in.string(block, "law", path);
+  if (f.law != "adaptive" && f.law != "fast")
+    in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + f.law + "`");
+  f.sigma = in.number(block, "sigma", path);
+  if (!(f.sigma > 0)) in.fail(JsonFields::child(path, "sigma"), "must be positive");
+  f.sample_period = in.number(block, "sample_period", path);
+  if (!(f.sample_period > 0)) in.fail(JsonFields::child(path, "sample_period"), "must be positive");
+  return f;
+}
+
 ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
   in.only(block, {"model", "law", "sigma", "sample_period", "A", "B", "C", "E", "P", "Y", "F", "L", "Gamma",
                   "GammaF", "certificate", "selection"},
@@ -62,13 +74,10 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   // The model's name is printed in a comment of the header; only the known models exist.
   if (o.model != "takeoff" && o.model != "takeoff-printed" && o.model != "custom")
     in.fail(JsonFields::child(path, "model"), "expected takeoff, takeoff-printed or custom");
-  o.law = in.string(block, "law", path);
-  if (o.law != "adaptive" && o.law != "fast")
-    in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + o.law + "`");
-  o.sigma = in.number(block, "sigma", path);
-  if (!(o.sigma > 0)) in.fail(JsonFields::child(path, "sigma"), "must be positive");
-  o.sample_period = in.number(block, "sample_period", path);
-  if (!(o.sample_period > 0)) in.fail(JsonFields::child(path, "sample_period"), "must be positive");
+  const ObserverLawFields law = observer_law_from_json(block, in, path);
+  o.law = law.law;
+  o.sigma = law.sigma;
+  o.sample_period = law.sample_period;
 
   auto read = [&](const char* key) {
     return matrix_from_json(in.field(block, key, path), in, JsonFields::child(path, key));

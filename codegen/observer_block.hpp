@@ -22,4 +22,12 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
 Json matrix_to_json(const Matrix& m);
 Matrix matrix_from_json(const Json& v, const JsonFields& in, const std::string& field);
 
+// The fields both observer blocks (this one and rotor_observer) share, read and checked
+// alike: `law` (adaptive or fast), `sigma` > 0, `sample_period` > 0.
+struct ObserverLawFields {
+  std::string law;
+  double sigma = 0.0, sample_period = 0.0;
+};
+ObserverLawFields observer_law_from_json(const Json& block, const JsonFields& in, const std::string& path);
+
 }  // namespace rotorforge::codegen

@@ -57,13 +57,10 @@ Json rotor_observer_to_json(const RotorObserverBlock& o) {
 RotorObserverBlock rotor_observer_from_json(const Json& block, const JsonFields& in, const std::string& path) {
   in.only(block, {"law", "sigma", "sample_period", "A", "B", "C", "E", "L", "GammaF", "certificate"}, path);
   RotorObserverBlock o;
-  o.law = in.string(block, "law", path);
-  if (o.law != "adaptive" && o.law != "fast")
-    in.fail(JsonFields::child(path, "law"), "expected adaptive or fast, got `" + o.law + "`");
-  o.sigma = in.number(block, "sigma", path);
-  if (!(o.sigma > 0)) in.fail(JsonFields::child(path, "sigma"), "must be positive");
-  o.sample_period = in.number(block, "sample_period", path);
-  if (!(o.sample_period > 0)) in.fail(JsonFields::child(path, "sample_period"), "must be positive");
+  const ObserverLawFields law = observer_law_from_json(block, in, path);
+  o.law = law.law;
+  o.sigma = law.sigma;
+  o.sample_period = law.sample_period;
   for (const Shape& s : kShapes) {
     const std::string field = JsonFields::child(path, s.key);
     Matrix m = matrix_from_json(in.field(block, s.key, path), in, field);
