@@ -87,6 +87,8 @@ VerifyInput load_verify_input(const std::string& input, const std::string& spec_
   in.spec = spec::load_spec(campaign);
   apply_design(d, in.spec);
   in.design_observer = observer_of(d);
+  // The reader checked the block's sizes and that its sample period is the design's.
+  if (d.rotor_observer) in.design_rotor_observer = rotor_observer_gains(*d.rotor_observer);
   // The noisy scenarios' measurement noise is the campaign spec's sensors', not the design's.
   if (in.design_observer) set_measurement_noise(codegen::observer_problem_of(in.spec), *in.design_observer);
   in.source = input;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "design/runs/observed_controller.hpp"
+#include "design/runs/rotor_fault_controller.hpp"
 #include "design/spec/spec.hpp"
 
 namespace rotorforge::cli {
@@ -18,6 +19,8 @@ struct VerifyInput {
   std::string source;  // the file the controller came from
   // The observer of a design.json (fault scenarios fly it), or none.
   std::optional<runs::TakeoffObserverGains> design_observer;
+  // The all-rotor observer of a design.json (the rotor-loss scenarios fly it), or none.
+  std::optional<runs::RotorObserverGains> design_rotor_observer;
   bool from_design = false;
 };
 

@@ -93,6 +93,7 @@ void register_verify(CLI::App& app, GlobalOptions& g) {
     verify::CampaignSetup setup;
     setup.spec = &s;
     setup.observer = obs.get();
+    setup.rotor_observer = in.design_rotor_observer ? &*in.design_rotor_observer : nullptr;
     setup.plant = plant;
     setup.seed = seed;
     const bool quiet = g.quiet || !group.root();

@@ -122,6 +122,7 @@ sim::Scenario draw_scenario(const CampaignSetup& setup, const DrawParameters& p,
   ro.plant = setup.plant;
   ro.record_trace = false;
   ro.observer = sc.fault.kind != sim::FaultSpec::Kind::kNone ? setup.observer : nullptr;
+  ro.rotor_observer = setup.rotor_observer;
   // The draw's lag replaces the plant's own; the loader made it the plant's own when the
   // campaign draws none, so a value of 0 here means rotors without lag.
   ro.motor_time_constant = p.motor_time_constant;

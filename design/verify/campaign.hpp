@@ -55,10 +55,13 @@ struct DrawResult {
 };
 
 // How the controller flies: the spec's law with its gains, on the spec's plant, with the
-// observer for scenarios with a fault (null: none needed or none designed).
+// observer for scenarios with a fault (null: none needed or none designed), and for the
+// rotor-loss scenarios the all-rotor observer a design.json shipped (null: the one designed
+// for the spec's vehicle, as `simulate` without --design flies).
 struct CampaignSetup {
   const spec::Spec* spec = nullptr;
   const runs::TakeoffObserverGains* observer = nullptr;
+  const runs::RotorObserverGains* rotor_observer = nullptr;
   model::PlantModel plant = model::PlantModel::kDesign;
   std::uint64_t seed = 1;
 };

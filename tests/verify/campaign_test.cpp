@@ -7,6 +7,7 @@
 #include "design/common/errors.hpp"
 #include "design/spec/spec.hpp"
 #include "design/verify/campaign.hpp"
+#include "design/runs/rotor_observer_design.hpp"
 #include "design/verify/campaign_output.hpp"
 #include "verify_test_spec.hpp"
 
@@ -169,6 +170,38 @@ TEST(Campaign, CriteriaDecideThePass) {
   o.diverged = true;
   EXPECT_EQ(judge(o, v), static_cast<unsigned>(kFailDiverged));
   EXPECT_EQ(failure_text(kFailRms | kFailSaturation), "rms|saturation");
+}
+
+}  // namespace
+}  // namespace rotorforge::verify
+
+namespace rotorforge::verify {
+namespace {
+
+TEST(CampaignRotorObserver, TheShippedAllRotorObserverIsWhatTheRotorLossScenariosFly) {
+  // GIVEN a campaign of the compensated rotor loss (rotor 1 at 60 % from 5 s), 7 s flights
+  std::string yaml = testing::short_campaign_spec(testing::nominal_campaign("", "[helix-rotor1-loss-40-ftc]"));
+  yaml = testing::replace_once(yaml, "  duration: 3.0", "  duration: 7.0");
+  yaml = testing::replace_once(yaml, "  window: [1.0, 3.0]", "  window: [5.0, 7.0]");
+  const spec::Spec s = spec::load_spec_text(yaml, "loss.yaml");
+  CampaignSetup setup;
+  setup.spec = &s;
+  // WHEN a draw flies with no shipped observer (the one designed for the vehicle), with a copy
+  // of that design, and with the design's learning rate a hundred times slower
+  const DrawResult designed = run_draw(setup, 0);
+  runs::RotorObserverGains same = runs::rotor_observer_for(s.vehicle, s.controller.sample_period).gains;
+  setup.rotor_observer = &same;
+  const DrawResult copy = run_draw(setup, 0);
+  runs::RotorObserverGains slow = same;
+  for (double& g : slow.gamma_f) g /= 100.0;
+  setup.rotor_observer = &slow;
+  const DrawResult slowed = run_draw(setup, 0);
+  // THEN the copy flies the same flight to the last bit and the slow observer a worse one:
+  // the campaign flies the observer it is given
+  ASSERT_EQ(designed.scenarios.size(), 1u);
+  EXPECT_EQ(copy.scenarios[0].rms_position_error, designed.scenarios[0].rms_position_error);
+  EXPECT_EQ(copy.scenarios[0].max_position_error, designed.scenarios[0].max_position_error);
+  EXPECT_GT(slowed.scenarios[0].rms_position_error, 1.2 * designed.scenarios[0].rms_position_error);
 }
 
 }  // namespace
