@@ -27,20 +27,38 @@
 
 namespace rotorforge::sim {
 
-// Returns a non-empty reason when x is no longer a flight: a non-finite state, a position
-// error beyond the bound, or roll/pitch at the singular +-pi/2 of (2b) and (42).
-std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound);
-
 // Roll or pitch this close to +-pi/2 is the singular attitude of (2b) and (42): a flipped vehicle.
 constexpr double kSingularAttitude = M_PI / 2 - 1e-3;
 
-// True exactly when divergence_reason(x, r, bound) is empty.
-inline bool flying(const model::State& x, const Reference<double>& r, double bound) noexcept {
+// Whether x is still a flight, and if not why: a non-finite state, a position error beyond the
+// bound, or roll/pitch at the singular +-pi/2 of (2b) and (42). The one test of divergence,
+// which divergence_reason() puts in words. Decided without building text, as at every step.
+struct FlightCheck {
+  enum class Kind { kFlying, kNonFinite, kBeyondBound, kSingularAttitude };
+  Kind kind = Kind::kFlying;
+  int entry = 0;               // kNonFinite: the first non-finite entry of x
+  double position_error = 0;   // kBeyondBound: the error [m]
+  bool flying() const noexcept { return kind == Kind::kFlying; }
+};
+
+inline FlightCheck check_flight(const model::State& x, const Reference<double>& r, double bound) noexcept {
+  FlightCheck c;
   for (int i = 0; i < kStateSize; ++i)
-    if (!std::isfinite(x[i])) return false;
-  return !(position_error(x, r) > bound) && !(std::fabs(x[kPhi]) > kSingularAttitude) &&
-         !(std::fabs(x[kTheta]) > kSingularAttitude);
+    if (!std::isfinite(x[i])) {
+      c.kind = FlightCheck::Kind::kNonFinite;
+      c.entry = i;
+      return c;
+    }
+  c.position_error = position_error(x, r);
+  if (c.position_error > bound) c.kind = FlightCheck::Kind::kBeyondBound;
+  // Roll or pitch reaching +-pi/2: W(xi) of (2b) is singular and the vehicle has flipped.
+  else if (std::fabs(x[kPhi]) > kSingularAttitude || std::fabs(x[kTheta]) > kSingularAttitude)
+    c.kind = FlightCheck::Kind::kSingularAttitude;
+  return c;
 }
+
+// The reason of a check that is not a flight ("" for a flight).
+std::string divergence_reason(const FlightCheck& c, double bound);
 
 namespace detail {
 template <class C, class = void>
@@ -162,8 +180,9 @@ class FlightLane {
   // either, although the safe command it returned instead keeps the vehicle up.
   bool diverged_after_step() {
     // The common case, a flight, is decided without building the reason's text.
-    if (flying(x_, ref_, opt_->divergence_bound) && (cmd_.status & kStatusCommandRejected) == 0u) return false;
-    std::string why = divergence_reason(x_, ref_, opt_->divergence_bound);
+    const FlightCheck check = check_flight(x_, ref_, opt_->divergence_bound);
+    if (check.flying() && (cmd_.status & kStatusCommandRejected) == 0u) return false;
+    std::string why = divergence_reason(check, opt_->divergence_bound);
     if (why.empty() && (cmd_.status & kStatusCommandRejected) != 0u)
       why = "the controller rejected its own command as absurd (kStatusCommandRejected)";
     if (why.empty()) return false;

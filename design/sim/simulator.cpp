@@ -10,19 +10,17 @@ void rk4_step(const model::Plant& plant, const model::PlantInput& in, double h, 
   model::plant_rk4_step(plant.model(), plant.coefficients(), plant.resolve(in), h, x);
 }
 
-std::string divergence_reason(const model::State& x, const Reference<double>& r, double bound) {
-  for (int i = 0; i < kStateSize; ++i) {
-    if (!std::isfinite(x[i])) return "non-finite state (entry " + std::to_string(i) + ")";
+std::string divergence_reason(const FlightCheck& c, double bound) {
+  switch (c.kind) {
+    case FlightCheck::Kind::kFlying: return {};
+    case FlightCheck::Kind::kNonFinite: return "non-finite state (entry " + std::to_string(c.entry) + ")";
+    case FlightCheck::Kind::kBeyondBound: {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "position error %.3g m beyond the bound %.3g m", c.position_error, bound);
+      return buf;
+    }
+    case FlightCheck::Kind::kSingularAttitude: return "roll or pitch reached +-pi/2 (singular attitude)";
   }
-  const double ep = position_error(x, r);
-  if (ep > bound) {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "position error %.3g m beyond the bound %.3g m", ep, bound);
-    return buf;
-  }
-  // Roll or pitch reaching +-pi/2: W(xi) of (2b) is singular and the vehicle has flipped.
-  if (std::fabs(x[kPhi]) > kSingularAttitude || std::fabs(x[kTheta]) > kSingularAttitude)
-    return "roll or pitch reached +-pi/2 (singular attitude)";
   return {};
 }
 

@@ -64,6 +64,27 @@ TEST(Simulator, DetectsDivergenceAtTheStepItHappens) {
   EXPECT_NE(r.metrics.divergence.reason.find("position error"), std::string::npos);
 }
 
+TEST(FlightCheck, NamesEachWayAStateStopsBeingAFlightAndPutsItInWords) {
+  const Reference<double> r{};
+  model::State x{};
+  EXPECT_TRUE(check_flight(x, r, 1.0).flying());
+  EXPECT_EQ(divergence_reason(check_flight(x, r, 1.0), 1.0), "");
+  x[kX] = 2.0;  // beyond the 1 m bound
+  const FlightCheck far = check_flight(x, r, 1.0);
+  EXPECT_EQ(far.kind, FlightCheck::Kind::kBeyondBound);
+  EXPECT_EQ(far.position_error, 2.0);
+  EXPECT_NE(divergence_reason(far, 1.0).find("position error 2 m beyond the bound 1 m"), std::string::npos);
+  x[kX] = 0.0;
+  x[kTheta] = -(kSingularAttitude + 1e-6);
+  EXPECT_EQ(check_flight(x, r, 1.0).kind, FlightCheck::Kind::kSingularAttitude);
+  EXPECT_NE(divergence_reason(check_flight(x, r, 1.0), 1.0).find("singular attitude"), std::string::npos);
+  x[kDZ] = NAN;  // a non-finite state is named first, with its entry
+  const FlightCheck nan = check_flight(x, r, 1.0);
+  EXPECT_EQ(nan.kind, FlightCheck::Kind::kNonFinite);
+  EXPECT_EQ(nan.entry, kDZ);
+  EXPECT_EQ(divergence_reason(nan, 1.0), "non-finite state (entry 11)");
+}
+
 TEST(Simulator, IsDeterministicForASeedAndDiffersAcrossSeeds) {
   Scenario s = hover_scenario(3.0);
   s.noise.enabled = true;
