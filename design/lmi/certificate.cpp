@@ -2,7 +2,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <sstream>
 
 #include "design/lmi/discrete_certificate.hpp"
 #include "design/lmi/structural_checks.hpp"
@@ -39,13 +38,6 @@ Eigen::MatrixXd blocks(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const
   return m;
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 std::string dims_of(const char* name, const Eigen::MatrixXd& m) {
   return std::string(name) + " is " + std::to_string(m.rows()) + "x" + std::to_string(m.cols());
 }
@@ -80,24 +72,24 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
   cs.push_back(
       make_condition("P_positive_definite", "min eig(P) / ||P|| > 0 (Theorem 4.1: P > 0)",
                      cert.min_eig_P / pn, Relation::greater, tol.strict,
-                     "P is not positive definite: min eig(P) = " + number(cert.min_eig_P)));
+                     "P is not positive definite: min eig(P) = " + format_number(cert.min_eig_P)));
   cert.lyapunov_max_eig = max_eig(q + q.transpose());
   cs.push_back(make_condition(
       "lyapunov_51", "max eig(P A + A^T P - Y C - C^T Y^T) / ||P|| < 0 (51)",
       cert.lyapunov_max_eig / pn, Relation::less, -tol.strict,
       "P A + A^T P - Y C - C^T Y^T is not negative definite: its largest eigenvalue is " +
-          number(cert.lyapunov_max_eig)));
+          format_number(cert.lyapunov_max_eig)));
   cert.equality_residual = (p.E.transpose() * g.P - g.F * p.C).norm() / pn;
   cs.push_back(make_condition(
       "equality_51", "||E^T P - F C|| / ||P|| is zero to rounding (51)", cert.equality_residual,
       Relation::less, tol.equality,
-      "E^T P = F C does not hold: relative residual " + number(cert.equality_residual)));
+      "E^T P = F C does not hold: relative residual " + format_number(cert.equality_residual)));
   if (g.L) {
     const double scale = pn * L.norm() + g.Y.norm() + std::numeric_limits<double>::min();
     const double res = (g.P * L - g.Y).norm() / scale;
     cs.push_back(make_condition("gain_consistent", "L = P^-1 Y (52)", res, Relation::less,
                                 tol.equality,
-                                "the given L and Y disagree: ||P L - Y|| relative " + number(res)));
+                                "the given L and Y disagree: ||P L - Y|| relative " + format_number(res)));
   }
   if (p.law == Law::fast) {
     // The fast law's condition, derived in design_lmis.hpp.
@@ -109,7 +101,7 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
         "fast_law_lmi",
         "max eig([[He(Q), -Q^T E], [-E^T Q, -2 sigma E^T P E]]) / ||P|| < 0, Q = P A - Y C", v / pn,
         Relation::less, -tol.strict,
-        "the fast law's stability condition fails (largest eigenvalue " + number(v) +
+        "the fast law's stability condition fails (largest eigenvalue " + format_number(v) +
             "): raise sigma or lower the observer gain"));
   }
   const Eigen::VectorXcd poles = (p.A - L * p.C).eigenvalues();
@@ -117,7 +109,7 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
   cert.spectral_abscissa = poles.real().maxCoeff();
   cs.push_back(make_condition(
       "observer_stable", "max Re eig(A - L C) < 0", cert.spectral_abscissa, Relation::less, 0.0,
-      "A - L C is not stable: spectral abscissa " + number(cert.spectral_abscissa)));
+      "A - L C is not stable: spectral abscissa " + format_number(cert.spectral_abscissa)));
 }
 
 void objective_conditions(const ObserverProblem& p, const ObserverGains& g, double value,
@@ -133,22 +125,22 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     const double v = max_eig(q + q.transpose() + 2.0 * alpha * g.P);
     cs.push_back(make_condition("decay_rate_lmi", "max eig(He(P A - Y C) + 2 alpha P) / ||P|| < 0",
                                 v / pn, Relation::less, -tol.strict,
-                                "the decay-rate condition fails at alpha = " + number(alpha)));
+                                "the decay-rate condition fails at alpha = " + format_number(alpha)));
     if (maximised)
       cs.push_back(make_condition(
           "decay_rate_requested", "the certified alpha reaches the requested decay_rate", alpha,
           Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
-          "alpha = " + number(alpha) + " is below the requested " + number(obj.decay_rate)));
+          "alpha = " + format_number(alpha) + " is below the requested " + format_number(obj.decay_rate)));
     cs.push_back(make_condition(
         "decay_rate_achieved", "-max Re eig(A - L C) >= alpha", -cert.spectral_abscissa,
         Relation::greater, alpha * (1.0 - 1e-9),
-        "the poles decay at " + number(-cert.spectral_abscissa) + " < alpha = " + number(alpha)));
+        "the poles decay at " + format_number(-cert.spectral_abscissa) + " < alpha = " + format_number(alpha)));
   }
   if (obj.kind == ObjectiveKind::min_gain) {
     const double ny = spectral_norm(g.Y);
     cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny,
                                 Relation::less, value + tol.equality * std::max(value, pn),
-                                "||Y|| = " + number(ny) + " exceeds the bound " + number(value)));
+                                "||Y|| = " + format_number(ny) + " exceeds the bound " + format_number(value)));
   }
   if (obj.kind == ObjectiveKind::hinf) {
     // The bounded real lemma at the reported gamma (design_lmis.hpp), in Eigen alone.
@@ -159,7 +151,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     const double scale = std::max(1.0, pn);
     cs.push_back(make_condition("hinf_brl", "max eig([[He(P A - Y C) + I, Y], [Y^T, -gamma^2 I]]) / max(1, ||P||) < 0",
                                 v / scale, Relation::less, -tol.strict,
-                                "the bounded real lemma fails at gamma = " + number(value)));
+                                "the bounded real lemma fails at gamma = " + format_number(value)));
     // The least gamma with these P, Y: Schur complement of the (1,1) block.
     cert.hinf_gain = std::numeric_limits<double>::infinity();
     if (max_eig(he_i) < 0.0) {
@@ -168,8 +160,8 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     }
     cs.push_back(make_condition("hinf_gain", "the least gamma of the lemma with these P, Y is at most the reported one",
                                 cert.hinf_gain, Relation::less, value * (1.0 + 1e-9) + 1e-12,
-                                "the certified gain " + number(cert.hinf_gain) + " exceeds the reported " +
-                                    number(value)));
+                                "the certified gain " + format_number(cert.hinf_gain) + " exceeds the reported " +
+                                    format_number(value)));
   }
   if (obj.region.has_disk()) {
     const double c = *obj.region.disk_center, r = *obj.region.disk_radius;
@@ -180,7 +172,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     for (const auto& z : cert.poles) worst = std::max(worst, std::abs(z - c));
     cs.push_back(make_condition(
         "poles_in_disk", "max |eig(A - L C) - center| < radius", worst, Relation::less, r,
-        "a pole lies " + number(worst) + " from the disk center, radius " + number(r)));
+        "a pole lies " + format_number(worst) + " from the disk center, radius " + format_number(r)));
   }
   if (obj.region.has_sector()) {
     const double th = *obj.region.sector_half_angle_deg * M_PI / 180.0;
@@ -194,7 +186,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     cs.push_back(make_condition("poles_in_sector",
                                 "max angle of a pole from the negative real axis < theta [deg]",
                                 worst, Relation::less, *obj.region.sector_half_angle_deg,
-                                "a pole is " + number(worst) + " deg from the negative real axis"));
+                                "a pole is " + format_number(worst) + " deg from the negative real axis"));
   }
 }
 

@@ -1,5 +1,7 @@
 #include "design/lmi/condition.hpp"
 
+#include <cstdio>
+
 namespace rotorforge::observer {
 
 Condition make_condition(std::string name, std::string meaning, double value, Relation relation,
@@ -36,6 +38,14 @@ std::string relation_symbol(Relation r) {
       return "==";
   }
   return "?";
+}
+
+// snprintf rather than a stream: every condition's explanation is formatted when the condition
+// is made, and a stream's construction was the largest cost of a small problem's certificate.
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 }  // namespace rotorforge::observer

@@ -24,4 +24,7 @@ Condition make_condition(std::string name, std::string meaning, double value, Re
 
 std::string relation_symbol(Relation r);
 
+// A measured number in a condition's explanation: 6 significant digits (printf's %.6g).
+std::string format_number(double v);
+
 }  // namespace rotorforge::observer

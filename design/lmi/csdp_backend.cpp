@@ -226,8 +226,8 @@ paramstruc make_params(const CsdpSettings& s) {
   params.pinftol = 1.0e8;
   params.dinftol = 1.0e8;
   params.maxiter = s.max_iterations;
-  params.minstepfrac = 0.90;
-  params.maxstepfrac = 0.97;
+  params.minstepfrac = s.min_step_fraction;
+  params.maxstepfrac = s.max_step_fraction;
   params.minstepp = 1.0e-8;
   params.minstepd = 1.0e-8;
   params.usexzgap = 1;
@@ -239,6 +239,13 @@ paramstruc make_params(const CsdpSettings& s) {
 }
 
 }  // namespace
+
+CsdpSettings csdp_defaults() {
+  CsdpSettings s;
+  s.min_step_fraction = 0.90;
+  s.max_step_fraction = 0.97;
+  return s;
+}
 
 CsdpResult solve_with_csdp(const StandardForm& sf, const CsdpSettings& settings) {
   if (sf.blocks.empty() || sf.unknowns() == 0)

@@ -9,6 +9,12 @@ namespace rotorforge::lmi {
 
 namespace {
 
+// CSDP stopped without an answer and without proving the LMIs infeasible (or the objective
+// unbounded): another run with other step fractions may get through.
+bool numerical_trouble(Status s) {
+  return s != Status::success && s != Status::primal_infeasible && s != Status::dual_infeasible;
+}
+
 // With no unknown left after elimination the constraints are constant matrices: check them.
 bool constant_blocks_hold(const StandardForm& sf) {
   for (const auto& b : sf.blocks) {
@@ -38,7 +44,11 @@ Solution solve(const Problem& problem, const SolveOptions& options) {
     // no constraints (then the cost is 0 on the kept unknowns and z = 0 is optimal).
     sol.status = constant_blocks_hold(sf) ? Status::success : Status::dual_infeasible;
   } else {
-    const CsdpResult r = solve_with_csdp(sf, options.csdp);
+    CsdpResult r = solve_with_csdp(sf, options.csdp);
+    if (options.retry_on_trouble && numerical_trouble(status_from_csdp(r.code))) {
+      r = solve_with_csdp(sf, options.fallback);
+      sol.retried = true;
+    }
     sol.status = status_from_csdp(r.code);
     z = r.z;
   }

@@ -14,6 +14,10 @@ struct SolveOptions {
   // Strict constraints lhs < 0 are solved as lhs <= -strict_margin I (and > 0 as >= margin I).
   double strict_margin = 1e-6;
   CsdpSettings csdp;
+  // When CSDP stops in numerical trouble (neither an answer nor an infeasibility verdict)
+  // with `csdp`, solve again with `fallback` (CSDP's own parameters).
+  bool retry_on_trouble = true;
+  CsdpSettings fallback = csdp_defaults();
 };
 
 struct Solution {
@@ -21,6 +25,7 @@ struct Solution {
   Eigen::VectorXd x;       // every unknown of the problem (empty without a solution)
   double objective = 0.0;  // the objective as posed (maximised ones not negated)
   double solve_seconds = 0.0;
+  bool retried = false;    // the answer is the fallback's (SolveOptions::retry_on_trouble)
 
   bool ok() const { return has_solution(status); }
   Eigen::MatrixXd value(const MatrixVar& v) const { return AffineExpr(v).value(x); }

@@ -95,7 +95,10 @@ TEST(DesignObserver, MinGainReportsTheBoundItAchievesAndBeatsFeasibility) {
   p.objective.kind = ObjectiveKind::feasibility;
   const ObserverDesign f = design_observer(p);
   EXPECT_LE(spectral_norm(g.Y) / min_eig(g.P), spectral_norm(f.Y) / min_eig(f.P) * (1.0 + 1e-6));
-  EXPECT_LE(spectral_norm(g.L), g.objective_value / min_eig(g.P) * (1.0 + 1e-9));
+  // ||L|| <= ||Y|| / min eig(P) exactly; ||Y|| <= t holds to the solver's accuracy (its
+  // relative tolerances are 1e-8), which the certificate's gain_bound condition allows.
+  EXPECT_LE(spectral_norm(g.L), g.objective_value / min_eig(g.P) * (1.0 + 1e-6));
+  EXPECT_LE(spectral_norm(g.L), spectral_norm(g.Y) / min_eig(g.P) * (1.0 + 1e-12));
 }
 
 TEST(DesignObserver, UnobservableAltitudeIsRejectedWithItsReason) {

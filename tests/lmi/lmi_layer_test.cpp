@@ -69,6 +69,60 @@ TEST(Solve, SmallestTWithAPositiveSemidefiniteMatrix) {
   EXPECT_NEAR(s.objective, 1.0, 1e-6);
 }
 
+// The largest eigenvalue of a fixed symmetric matrix as an SDP: min t s.t. t I - M >= 0.
+Problem largest_eigenvalue_problem(const Eigen::Matrix3d& m) {
+  Problem p;
+  const MatrixVar t = p.scalar("t");
+  p.add(scaled(AffineExpr(t), Eigen::Matrix3d::Identity()) - AffineExpr(Eigen::MatrixXd(m)) >= 0.0,
+        "above_spectrum");
+  p.minimise(AffineExpr(t));
+  return p;
+}
+
+Eigen::Matrix3d test_matrix() {
+  Eigen::Matrix3d m;
+  m << 2.0, -1.0, 0.5, -1.0, 3.0, 0.25, 0.5, 0.25, -1.0;
+  return m;
+}
+
+TEST(Solve, TheDefaultStepFractionsGiveCsdpsOwnAnswer) {
+  const Problem p = largest_eigenvalue_problem(test_matrix());
+  SolveOptions own;
+  own.csdp = csdp_defaults();
+  const Solution fast = solve(p), slow = solve(p, own);
+  ASSERT_EQ(fast.status, Status::success);
+  ASSERT_EQ(slow.status, Status::success);
+  EXPECT_FALSE(fast.retried);
+  const double lmax = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(test_matrix()).eigenvalues().maxCoeff();
+  EXPECT_NEAR(fast.objective, lmax, 1e-7 * lmax);
+  EXPECT_NEAR(fast.objective, slow.objective, 1e-7 * lmax);
+  EXPECT_EQ(csdp_defaults().max_step_fraction, 0.97);  // CSDP's param.csdp default
+  EXPECT_GT(CsdpSettings{}.max_step_fraction, csdp_defaults().max_step_fraction);
+}
+
+TEST(Solve, NumericalTroubleIsSolvedAgainWithCsdpsOwnParameters) {
+  const Problem p = largest_eigenvalue_problem(test_matrix());
+  SolveOptions o;
+  o.csdp.max_iterations = 1;  // stops with "maximum iterations reached"
+  const Solution retried = solve(p, o);
+  EXPECT_TRUE(retried.retried);
+  ASSERT_EQ(retried.status, Status::success);
+  o.retry_on_trouble = false;
+  const Solution alone = solve(p, o);
+  EXPECT_FALSE(alone.retried);
+  EXPECT_EQ(alone.status, Status::max_iterations);
+}
+
+TEST(Solve, AnInfeasibilityVerdictIsNotSolvedAgain) {
+  Problem p;
+  const MatrixVar x = p.scalar("x");
+  p.add(AffineExpr(x) >= AffineExpr(one(1.0)), "above");
+  p.add(AffineExpr(x) <= AffineExpr(one(-1.0)), "below");
+  const Solution s = solve(p);
+  EXPECT_EQ(s.status, Status::dual_infeasible);
+  EXPECT_FALSE(s.retried);
+}
+
 TEST(Solve, LargestEigenvalueAsAnSdp) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Random(4, 4);
   m = (m + m.transpose()).eval();
