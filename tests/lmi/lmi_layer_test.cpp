@@ -113,16 +113,6 @@ TEST(Solve, NumericalTroubleIsSolvedAgainWithCsdpsOwnParameters) {
   EXPECT_EQ(alone.status, Status::max_iterations);
 }
 
-TEST(Solve, AnInfeasibilityVerdictIsNotSolvedAgain) {
-  Problem p;
-  const MatrixVar x = p.scalar("x");
-  p.add(AffineExpr(x) >= AffineExpr(one(1.0)), "above");
-  p.add(AffineExpr(x) <= AffineExpr(one(-1.0)), "below");
-  const Solution s = solve(p);
-  EXPECT_EQ(s.status, Status::dual_infeasible);
-  EXPECT_FALSE(s.retried);
-}
-
 TEST(Solve, LargestEigenvalueAsAnSdp) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Random(4, 4);
   m = (m + m.transpose()).eval();
@@ -175,6 +165,7 @@ TEST(Solve, InfeasibleLmisAreReportedAsDualInfeasible) {
   EXPECT_EQ(s.status, Status::dual_infeasible);
   EXPECT_EQ(status_name(s.status), "dual infeasible");
   EXPECT_FALSE(s.ok());
+  EXPECT_FALSE(s.retried);  // a verdict, not numerical trouble: not solved again
 }
 
 TEST(Solve, UnboundedObjectiveIsReportedAsPrimalInfeasible) {
