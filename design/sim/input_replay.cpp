@@ -1,80 +1,34 @@
 #include "design/sim/input_replay.hpp"
 
-#include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 #include "design/common/bounded_read.hpp"
 #include "design/common/errors.hpp"
 #include "design/common/limits.hpp"
+#include "design/sim/csv_columns.hpp"
 
 namespace rotorforge::sim {
 
-namespace {
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-}  // namespace
-
 std::vector<InputSample> parse_input_csv(const std::string& text, const std::string& file) {
-  static const char* kNames[5] = {"t", "U1", "U2", "U3", "U4"};
-  std::istringstream in(text);
-  std::string line;
-  int lineno = 0;
-  bool header = false;
+  // The generic reader checks the header (every column once, no other), the row lengths and
+  // the numbers; the columns may come in any order.
+  const std::vector<std::string> names = {"t", "U1", "U2", "U3", "U4"};
+  const CsvColumns csv = parse_csv_columns(text, file, names, names);
+  if (csv.rows() == 0) throw InputError(file, 0, "rows", "no input rows after the header");
+  int col[5];
+  for (int i = 0; i < 5; ++i) col[i] = csv.find(names[static_cast<std::size_t>(i)]);
   std::vector<InputSample> out;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (trim(line).empty()) continue;
-    const auto cells = split(line);
-    if (!header) {
-      if (cells.size() != 5)
-        throw InputError(file, lineno, "header", "expected the header `t,U1,U2,U3,U4`, got " +
-                                                     std::to_string(cells.size()) + " columns");
-      for (int i = 0; i < 5; ++i)
-        if (cells[i] != kNames[i])
-          throw InputError(file, lineno, "header", std::string("column ") + std::to_string(i + 1) +
-                                                       " must be `" + kNames[i] + "`, got `" + cells[i] + "`");
-      header = true;
-      continue;
-    }
-    if (cells.size() != 5)
-      throw InputError(file, lineno, "row", "expected 5 values (t,U1,U2,U3,U4), got " +
-                                                std::to_string(cells.size()));
+  out.reserve(csv.rows());
+  for (std::size_t r = 0; r < csv.rows(); ++r) {
     double v[5];
-    for (int i = 0; i < 5; ++i) {
-      const std::string& c = cells[i];
-      char* end = nullptr;
-      errno = 0;
-      v[i] = std::strtod(c.c_str(), &end);
-      if (c.empty() || end != c.c_str() + c.size())
-        throw InputError(file, lineno, kNames[i], "expected a number, got `" + c + "`");
-      if (!std::isfinite(v[i]))
-        throw InputError(file, lineno, kNames[i], "expected a finite number, got `" + c + "`");
-    }
+    for (int i = 0; i < 5; ++i) v[i] = csv.values[static_cast<std::size_t>(col[i])][r];
+    const int lineno = csv.lines[r];
     if (!out.empty() && !(v[0] > out.back().t))
       throw InputError(file, lineno, "t", "times must increase strictly (previous row has t = " +
                                               std::to_string(out.back().t) + ")");
     if (out.empty() && v[0] < 0) throw InputError(file, lineno, "t", "the first time must be >= 0");
     out.push_back(InputSample{v[0], {v[1], v[2], v[3], v[4]}});
   }
-  if (!header) throw InputError(file, 0, "header", "the file is empty; expected `t,U1,U2,U3,U4`");
-  if (out.empty()) throw InputError(file, 0, "rows", "no input rows after the header");
   return out;
 }
 

@@ -233,7 +233,7 @@ std::vector<BadInputCase> make_cases() {
       {"InputsCsvBadNumber", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,9.81\n1,0,x,0,1\n"), 2,
        {"U.csv:3: U2", "expected a number"}},
       {"InputsCsvShortRow", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0\n"), 2, {"U.csv:2: row", "expected 5 values"}},
-      {"InputsCsvBadHeader", openloop, csv("time,U1,U2,U3,U4\n0,0,0,0,9.81\n"), 2, {"U.csv:1: header", "`t`"}},
+      {"InputsCsvBadHeader", openloop, csv("time,U1,U2,U3,U4\n0,0,0,0,9.81\n"), 2, {"U.csv:1: header", "unknown column `time`"}},
       {"InputsCsvTimeNotIncreasing", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,9.81\n0,0,0,0,9.81\n"), 2,
        {"U.csv:3: t", "increase strictly"}},
       {"InputsCsvNaN", openloop, csv("t,U1,U2,U3,U4\n0,0,0,0,nan\n"), 2, {"U.csv:2: U4", "finite"}},
