@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/cli_runner.hpp"
+#include "tests/reliability/small_design_spec.hpp"
 
 namespace rotorforge::testing {
 namespace {
@@ -60,26 +61,6 @@ TEST(Determinism, CompareIsByteIdenticalIncludingPlots) {
   expect_same_files(d.path() / "a", d.path() / "b");
 }
 
-// A tuning run small enough for a unit test that still uses every stage (global, local, Ipopt).
-const char* kSmallTuning = R"(vehicle: {preset: paper, max_rotor_speed: 0}
-simulation:
-  duration: 2.0
-  window: [0.5, 2.0]
-scenarios:
-  - name: short-I
-    base: paper-I
-    duration: 2.0
-  - name: short-III
-    base: paper-III
-    duration: 2.0
-tuning:
-  scenarios: [short-I, short-III]
-  monte_carlo: 1
-  budget: 12
-  ipopt: true
-  ipopt_iterations: 1
-)";
-
 nlohmann::json without_run_fields(nlohmann::json j) {
   // The wall time and the thread count describe the run, not the result.
   j.erase("wall_time_s");
@@ -90,7 +71,7 @@ nlohmann::json without_run_fields(nlohmann::json j) {
 TEST(Determinism, TuneGivesTheSameGainsWithOneAndTwoThreads) {
   // GIVEN a small tuning problem WHEN tuned with 1 thread, 2 threads, and 2 threads again
   TempDir d;
-  const fs::path spec = d.write("small.yaml", kSmallTuning);
+  const fs::path spec = d.write("small.yaml", with_paper_vehicle(kSmallDesignSpec));
   for (const char* run : {"t1", "t2", "t2b"}) {
     const std::string threads = run[1] == '1' ? "1" : "2";
     const CliResult r = run_cli("-q tune " + spec.string() + " --threads " + threads + " -o " + d.str() + "/" + run);
@@ -128,7 +109,7 @@ TEST(Determinism, GenerateGivesTheSameDesignAndHeader) {
 TEST(Determinism, DesignGivesTheSameDesignAndHeader) {
   ASSERT_TRUE(command_available("design")) << "this build has no design command";
   TempDir d;
-  const fs::path spec = d.write("small.yaml", kSmallTuning);
+  const fs::path spec = d.write("small.yaml", with_paper_vehicle(kSmallDesignSpec));
   for (const char* run : {"a", "b"}) {
     const CliResult r = run_cli("-q design " + spec.string() + " -o " + d.str() + "/" + run);
     ASSERT_EQ(r.code, 0) << r.err;

@@ -12,30 +12,12 @@
 #include <thread>
 
 #include "tests/cli/cli_runner.hpp"
+#include "tests/reliability/small_design_spec.hpp"
 
 namespace rotorforge::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The small tuning spec of the determinism tests: a design of a few seconds.
-const char* kSmallDesign = R"(simulation:
-  duration: 2.0
-  window: [0.5, 2.0]
-scenarios:
-  - name: short-I
-    base: paper-I
-    duration: 2.0
-  - name: short-III
-    base: paper-III
-    duration: 2.0
-tuning:
-  scenarios: [short-I, short-III]
-  monte_carlo: 1
-  budget: 12
-  ipopt: true
-  ipopt_iterations: 1
-)";
 
 // Starts rotorforge with args (split at spaces), stdout and stderr to files in dir.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
@@ -78,7 +60,7 @@ bool wait_for_staging(const fs::path& dir, pid_t pid, double timeout_s) {
 
 TEST(OutputSignals, SigintAndSigtermAtRandomPointsOfDesignLeaveTheFolderAsItWas) {
   TempDir d;
-  const fs::path spec = d.write("small.yaml", with_paper_vehicle(kSmallDesign));
+  const fs::path spec = d.write("small.yaml", with_paper_vehicle(kSmallDesignSpec));
   std::mt19937 rng(std::random_device{}());
   int interrupted = 0;
   for (int sig : {SIGINT, SIGTERM, SIGINT, SIGTERM}) {
