@@ -26,19 +26,22 @@ observer::ObserverDesign takeoff_design(Law law) {
   return observer::design_observer(p);
 }
 
-TEST(FaultObserver, AdaptiveLawConvergesOnTheStepFaultSchedule) {
-  // GIVEN the designed take-off observer with law (49) at 1 kHz
-  const auto d = takeoff_design(Law::adaptive);
+// The designed take-off observer with `law` at 1 kHz on the step faults of Fig. 9 (1 -> 1.5
+// at 7 s, 1.5 -> 0.5 after 20 s): the estimate has settled before each change and at the end,
+// and it did have to move (just after the step the error is about the step size).
+void expect_settles_on_the_step_schedule(Law law) {
+  const auto d = takeoff_design(law);
   TakeoffObserver obs;
   ASSERT_TRUE(testing::configure_from(obs, d, kDt));
-  // WHEN the fault steps 1 -> 1.5 at 7 s and 1.5 -> 0.5 after 20 s (Fig. 9)
   const auto run = testing::run_takeoff(obs, d.problem.A, testing::step_fault, 30.0, kDt);
-  // THEN the estimate has settled before each change and at the end
   EXPECT_LT(run.error_before(7.0), 1e-3);
   EXPECT_LT(run.error_before(20.0), 1e-3);
   EXPECT_LT(run.error_before(30.0), 1e-3);
-  // and it did have to move: just after the step the error is about the step size
   EXPECT_GT(run.error_before(7.01), 0.4);
+}
+
+TEST(FaultObserver, AdaptiveLawConvergesOnTheStepFaultSchedule) {
+  expect_settles_on_the_step_schedule(Law::adaptive);
 }
 
 TEST(FaultObserver, AdaptiveLawFailsOnASineFaultAndTheFastLawTracksIt) {
@@ -60,13 +63,7 @@ TEST(FaultObserver, AdaptiveLawFailsOnASineFaultAndTheFastLawTracksIt) {
 }
 
 TEST(FaultObserver, FastLawAlsoEstimatesConstantFaults) {
-  const auto d = takeoff_design(Law::fast);
-  TakeoffObserver obs;
-  ASSERT_TRUE(testing::configure_from(obs, d, kDt));
-  const auto run = testing::run_takeoff(obs, d.problem.A, testing::step_fault, 30.0, kDt);
-  EXPECT_LT(run.error_before(7.0), 1e-3);
-  EXPECT_LT(run.error_before(20.0), 1e-3);
-  EXPECT_LT(run.error_before(30.0), 1e-3);
+  expect_settles_on_the_step_schedule(Law::fast);
 }
 
 // Two steps (the first with the measurement held, the second with it extrapolated from two
