@@ -14,14 +14,8 @@ REPETITIONS=${REPETITIONS:-1}
 BUDGET=${BUDGET:-}
 exe="$BUILD/design/cli/rotorforge"
 mkdir -p "$OUT"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
-# One timed run: prints "wall user+sys" in seconds.
-timed() {
-  /usr/bin/time -f "%e %U %S" -o "$work/time.txt" "$@" >/dev/null 2>"$work/err.txt" || { cat "$work/err.txt" >&2; return 1; }
-  awk '{printf "%s %.3f\n", $1, $2 + $3}' "$work/time.txt"
-}
+# shellcheck source=bench/timed_run.sh
+. "$(dirname "${BASH_SOURCE[0]}")/timed_run.sh"
 
 args=(tune -q --threads 1)
 if [ -n "$BUDGET" ]; then args+=(--budget "$BUDGET"); fi
