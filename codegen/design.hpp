@@ -64,6 +64,11 @@ struct RotorObserverBlock {
   double sigma = 1.0;          // weight of the fast law [1/s]
   double sample_period = 0.0;  // [s], the controller's
   Matrix A, B, C, E, L, GammaF;  // 8x8, 8x4, 8x8, 8x4, 8x8, 4x8
+  // The learning rate of each fault channel, Gamma = diag(Gamma): GammaF's row i is Gamma[i]
+  // times row i of F. GammaF is what runs; Gamma records the choice.
+  std::vector<double> Gamma;  // 4 entries
+  // How the Gammas were chosen (design/observer/selection_json.hpp); null: not recorded.
+  nlohmann::ordered_json selection;
   double decay_rate = 0.0;       // certified decay rate of the continuous error [1/s]
   double spectral_radius = 0.0;  // of the sampled error map (< 1)
 };

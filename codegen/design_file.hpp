@@ -23,9 +23,10 @@
 namespace rotorforge::codegen {
 
 constexpr const char* kDesignFormat = "rotorforge-design";
-constexpr int kDesignFormatVersion = 6;  // 2: rotor layout, limits and robustness terms; 3: motors;
+constexpr int kDesignFormatVersion = 7;  // 2: rotor layout, limits and robustness terms; 3: motors;
                                          // 4: the feedforward filter (gain command_filter.feedforward_frequency);
-                                         // 5: controller.thrust_scaling; 6: the optional rotor_observer block
+                                         // 5: controller.thrust_scaling; 6: the optional rotor_observer block;
+                                         // 7: rotor_observer.Gamma and .selection, observer.selection.objective
 
 std::string write_design_json(const Design& d);
 

@@ -130,12 +130,17 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
   if (block.contains("selection")) {
     const std::string sp = JsonFields::child(path, "selection");
     const Json& sel = in.object(block, "selection", path);
-    in.only(sel, {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "step_settling_time",
+    in.only(sel, {"gamma", "decay_rate", "objective", "noise_free_rms_error", "noisy_rms_error", "step_settling_time",
                   "sine_rms_error", "sine_frequency", "requirements", "requirements_met", "measurement_noise",
                   "candidates", "certified_candidates", "seconds"},
             sp);
     for (const char* k : {"gamma", "decay_rate", "noise_free_rms_error", "noisy_rms_error", "seconds"})
       if (!(in.number(sel, k, sp) >= 0.0)) in.fail(JsonFields::child(sp, k), "must be >= 0");
+    // The LMI objective the chosen candidate was solved with at its decay rate: any solution
+    // (feasibility) or the least bound on ||Y|| (min_gain), both with the decay rate and region.
+    const std::string objective = in.string(sel, "objective", sp);
+    if (objective != "feasibility" && objective != "min_gain")
+      in.fail(JsonFields::child(sp, "objective"), "expected feasibility or min_gain, got `" + objective + "`");
     // The requirement figures (observer.requirements); step_settling_time is null when a step
     // never settles.
     for (const char* k : {"step_settling_time", "sine_rms_error", "sine_frequency"})

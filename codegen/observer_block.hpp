@@ -14,7 +14,8 @@ Json observer_to_json(const ObserverDesign& o);
 // (A n x n, B n x m, C p x n, E n x r, P n x n, Y n x p, F r x p, L n x p, Gamma r x r,
 // GammaF r x p and equal to Gamma F),
 // the certificate an object with a boolean `passed`; `selection`, when present, an object with
-// the chosen gamma (equal to Gamma when r = 1), decay_rate, the two RMS errors, the
+// the chosen gamma (equal to Gamma when r = 1), decay_rate, the LMI objective (feasibility or
+// min_gain), the two RMS errors, the
 // measurement noise (p numbers), the candidate counts and the seconds. `path` is the block's
 // field name.
 ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const std::string& path);

@@ -5,7 +5,9 @@
 //
 // Layout: law (fast | adaptive), sigma [1/s], sample_period [s], A 8 x 8, B 8 x 4, C 8 x 8,
 // E 8 x 4, L 8 x 8, GammaF 4 x 8 (row-major lists of rows, the runtime's
-// FaultObserver<8, 4, 8, 4> arrays), certificate {decay_rate [1/s], spectral_radius}.
+// FaultObserver<8, 4, 8, 4> arrays), Gamma (4 learning rates, one per fault channel: Gamma =
+// diag, GammaF = Gamma F), certificate {decay_rate [1/s], spectral_radius}, and optionally
+// selection (how the Gammas were chosen, design/observer/selection_json.hpp).
 #pragma once
 
 #include <string>
@@ -17,9 +19,10 @@ namespace rotorforge::codegen {
 
 Json rotor_observer_to_json(const RotorObserverBlock& o);
 
-// Strict: every field present and no other, the law known, sigma and sample_period positive,
-// each matrix of its size with finite entries, the certified decay rate positive and the
-// discrete spectral radius in [0, 1). `path` is the block's field name.
+// Strict: every field present (selection optional) and no other, the law known, sigma and
+// sample_period positive, each matrix of its size with finite entries, four positive
+// Gammas, the certified decay rate positive and the discrete spectral radius in [0, 1); a
+// selection's per-channel gamma equal to Gamma. `path` is the block's field name.
 RotorObserverBlock rotor_observer_from_json(const Json& block, const JsonFields& in, const std::string& path);
 
 // What is wrong with a block before it is written into a header (sizes, finite numbers, the

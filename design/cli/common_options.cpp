@@ -13,6 +13,7 @@
 #include "design/common/output_dir.hpp"
 #include "design/lmi/design_observer.hpp"
 #include "design/lmi/observer_yaml.hpp"
+#include "design/observer/selection_json.hpp"
 #include "design/spec/key_table.hpp"
 
 namespace rotorforge::cli {
@@ -195,6 +196,8 @@ codegen::RotorObserverBlock rotor_observer_block(const runs::RotorObserverDesign
   b.E = matrix(r.gains.E.data(), 8, 4);
   b.L = matrix(r.gains.L.data(), 8, 8);
   b.GammaF = matrix(r.gains.gamma_f.data(), 4, 8);
+  b.Gamma.assign(r.gamma.begin(), r.gamma.end());
+  b.selection = observer::channel_selection_to_json(r.selection);
   b.decay_rate = r.decay_rate;
   b.spectral_radius = r.spectral_radius;
   return b;

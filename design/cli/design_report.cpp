@@ -219,6 +219,7 @@ std::string design_report_markdown(const DesignReport& r) {
     }
     o << "\n";
   }
+  if (r.rotor_selection) o << rotor_gamma_markdown(*r.rotor_selection);
   o << rotor_fault_section(v.rows);
   if (r.unflyable.empty()) {
     o << "Flyable: no run of the tuning set diverged, and no noise-free one asked the rotors beyond their limits after t = "

@@ -21,6 +21,7 @@ struct DesignReport {
   const observer::ObserverDesign* observer = nullptr;  // null: no observer
   const observer::ObserverSelection* selection = nullptr;  // null: Gamma and alpha as given
   std::string selection_plot;                               // its figure, empty without gnuplot
+  const observer::ObserverSelection* rotor_selection = nullptr;  // the all-rotor observer's Gamma per channel
   const tuning::TuningResult* tuning = nullptr;        // the shipped law's; null: --no-tune
   const tuning::LawChoice* laws = nullptr;             // both laws' tunings; null: --no-tune
   std::string convergence_plot;

@@ -198,11 +198,15 @@ void register_design(CLI::App& app, GlobalOptions& g) {
     // The all-rotor fault observer of the vehicle and sample period (the one the rotor-loss
     // scenarios fly), shipped so that the header can fly fault-tolerant.
     try {
-      const runs::RotorObserverDesign& rotors = runs::rotor_observer_for(s.vehicle, s.controller.sample_period);
+      const runs::RotorObserverDesign& rotors = runs::rotor_observer_for(s, s.controller.sample_period);
       d.rotor_observer = rotor_observer_block(rotors, s.controller.sample_period);
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "[3/5] generate: all-rotor observer certified, decay rate %.4g 1/s, sampled "
-                    "spectral radius %.6g", rotors.decay_rate, rotors.spectral_radius);
+      rep.rotor_selection = &rotors.selection;
+      char buf[300];
+      std::snprintf(buf, sizeof buf, "[3/5] generate: all-rotor observer certified, Gamma per channel %.4g, %.4g, %.4g, "
+                    "%.4g (%zu candidates in %.2f s), decay rate %.4g 1/s, sampled spectral radius %.6g",
+                    rotors.gamma[0], rotors.gamma[1], rotors.gamma[2], rotors.gamma[3],
+                    rotors.selection.candidates.size(), rotors.selection.seconds, rotors.decay_rate,
+                    rotors.spectral_radius);
       say(buf);
     } catch (const NoSolution& e) {
       say(std::string("[3/5] generate: no all-rotor observer for this vehicle (") + e.what() +

@@ -17,4 +17,8 @@ std::string plot_observer_selection(const std::string& dir, const observer::Obse
 
 std::string observer_selection_markdown(const observer::ObserverSelection& s, const std::string& plot);
 
+// The all-rotor observer's per-channel Gamma (observer::select_channel_gammas): one row per
+// fault channel, the chosen Gamma and its estimation errors with and without noise.
+std::string rotor_gamma_markdown(const observer::ObserverSelection& s);
+
 }  // namespace rotorforge::cli

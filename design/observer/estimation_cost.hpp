@@ -6,7 +6,9 @@
 //
 // The model's input is held at u = 0: (44) and (46) share A, B and the observer's error
 // dynamics (48) with (49) do not contain u, so on the take-off model the estimation error of
-// a flight is the one of this run.
+// a flight is the one of this run. An observer of several fault channels (the all-rotor one,
+// rotor_fault_model.hpp) gets the fault on one channel, E's column `channel`, and that
+// channel's estimate is scored.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +25,8 @@ struct EstimationRun {
   double duration = 25.0;  // [s]: covers the step schedule of Fig. 9 (last step at 20 s)
   bool noisy = false;      // add problem.measurement_noise to y
   std::uint64_t seed = 1;  // of the noise
+  int channel = 0;         // the fault channel the fault enters on and whose estimate is scored
+  bool keep_errors = false;  // fill EstimationResult::errors
 };
 
 // What one run of estimation_result measures, by the definitions `simulate` reports for the
@@ -35,11 +39,16 @@ struct EstimationResult {
   // step's size (metrics.json's fault_settling_times); NaN when it never settles. Empty for
   // a fault without steps.
   std::vector<double> settling_times;
+  // f^ - f at every sample (when EstimationRun::keep_errors). The observer and the model are
+  // linear, so the error of a noisy run is the noise-free run's plus the error of the noise
+  // alone (no fault) with the same seed, sample by sample.
+  std::vector<double> errors;
 };
 
-// Only observers of the take-off model's sizes (2 states, 1 input, 2 outputs, 1 fault), the
-// one the fault scenarios fly. L: n x p, gamma_f = Gamma F: r x p. NaN when the runtime
-// observer refuses the configuration.
+// Observers of the take-off model's sizes (2 states, 1 input, 2 outputs, 1 fault), the one
+// the fault scenarios fly, and of the all-rotor model's (8 states, 4 inputs, 8 outputs, 4
+// faults), the one the rotor-loss scenarios fly. L: n x p, gamma_f = Gamma F: r x p. NaN
+// when the runtime observer refuses the configuration or the sizes are others.
 double estimation_rms(const ObserverProblem& problem, const Eigen::MatrixXd& L, const Eigen::MatrixXd& gamma_f,
                       const FaultSignal& fault, const EstimationRun& run);
 
@@ -48,7 +57,8 @@ double estimation_rms(const ObserverProblem& problem, const Eigen::MatrixXd& L, 
 EstimationResult estimation_result(const ObserverProblem& problem, const Eigen::MatrixXd& L,
                                    const Eigen::MatrixXd& gamma_f, const FaultSignal& fault, const EstimationRun& run);
 
-// True when estimation_rms can simulate the problem's sizes.
+// The sizes estimation_rms can simulate: the take-off observer's, the all-rotor observer's.
 bool takeoff_sized(const ObserverProblem& problem);
+bool rotor_sized(const ObserverProblem& problem);
 
 }  // namespace rotorforge::observer

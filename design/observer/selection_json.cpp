@@ -9,6 +9,7 @@ nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
   const SelectionCandidate& b = s.best();
   j["gamma"] = b.gamma;
   j["decay_rate"] = b.decay_rate;
+  j["objective"] = objective_name(b.objective);
   j["noise_free_rms_error"] = b.noise_free_error;
   j["noisy_rms_error"] = b.noisy_error;
   // Infinity (a step that never settles) has no JSON number: such a candidate is only ever
@@ -28,6 +29,41 @@ nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
   for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
     noise.push_back(s.design.problem.measurement_noise(i));
   j["measurement_noise"] = noise;
+  j["candidates"] = s.candidates.size();
+  std::size_t certified = 0;
+  for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;
+  j["certified_candidates"] = certified;
+  j["seconds"] = s.seconds;
+  return j;
+}
+
+nlohmann::ordered_json channel_selection_to_json(const ObserverSelection& s) {
+  nlohmann::ordered_json j;
+  nlohmann::ordered_json channels = nlohmann::ordered_json::array();
+  for (const SelectionCandidate& c : s.channels) {
+    nlohmann::ordered_json e;
+    e["gamma"] = c.gamma;
+    e["noise_free_rms_error"] = c.noise_free_error;
+    e["noisy_rms_error"] = c.noisy_error;
+    e["noise_rms_error"] = c.noise_error;
+    e["step_settling_time"] =
+        std::isfinite(c.step_settling_time) ? nlohmann::ordered_json(c.step_settling_time) : nlohmann::ordered_json();
+    e["meets_requirements"] = c.meets_requirements;
+    channels.push_back(e);
+  }
+  j["channels"] = channels;
+  nlohmann::ordered_json noise = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
+    noise.push_back(s.design.problem.measurement_noise(i));
+  j["measurement_noise"] = noise;
+  j["noise_sample_time"] = s.design.problem.noise_sample_time;
+  if (s.requirements.any()) {
+    nlohmann::ordered_json req;
+    if (s.requirements.step_settling_time) req["step_settling_time"] = *s.requirements.step_settling_time;
+    if (s.requirements.sine_rms_error) req["sine_rms_error"] = *s.requirements.sine_rms_error;
+    j["requirements"] = req;
+  }
+  j["requirements_met"] = s.requirements_met;
   j["candidates"] = s.candidates.size();
   std::size_t certified = 0;
   for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;

@@ -1,3 +1,3 @@
 add_library(rotorforge_runs STATIC run_scenario.cpp run_batch.cpp plausibility.cpp rotor_observer_design.cpp)
-target_link_libraries(rotorforge_runs PUBLIC rotorforge_spec rotorforge_sim rotorforge_lmi)
+target_link_libraries(rotorforge_runs PUBLIC rotorforge_spec rotorforge_sim rotorforge_lmi rotorforge_observer)
 target_compile_options(rotorforge_runs PRIVATE ${ROTORFORGE_WARNINGS})

@@ -79,7 +79,7 @@ sim::SimulationResult run_scenario(const spec::Spec& spec, const ControllerGains
     // The all-rotor observer is a shipped design's, or else the vehicle's own (designed here,
     // once per vehicle).
     const RotorObserverGains& gains =
-        opt.rotor_observer ? *opt.rotor_observer : rotor_observer_for(spec.vehicle, cfg.sample_period).gains;
+        opt.rotor_observer ? *opt.rotor_observer : rotor_observer_for(spec, cfg.sample_period).gains;
     RotorFaultController ctrl(cfg, gains, scenario.fault_compensation);
     if (!ctrl.configured())
       throw InputError(spec.file, 0, "scenarios", "the all-rotor fault observer could not be configured");

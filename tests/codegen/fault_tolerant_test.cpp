@@ -117,7 +117,7 @@ TEST(FaultTolerantHeader, TheShippedBlockIsTheObserverTheDesignSideDesignsForThe
   const codegen::Design& d = ftc_design();
   ASSERT_TRUE(d.rotor_observer.has_value());
   const runs::RotorObserverGains shipped = cli::rotor_observer_gains(*d.rotor_observer);
-  const runs::RotorObserverDesign& own = runs::rotor_observer_for(ftc_spec().vehicle, ftc_spec().controller.sample_period);
+  const runs::RotorObserverDesign& own = runs::rotor_observer_for(ftc_spec(), ftc_spec().controller.sample_period);
   EXPECT_EQ(std::memcmp(shipped.L.data(), own.gains.L.data(), sizeof(double) * 64), 0);
   EXPECT_EQ(std::memcmp(shipped.gamma_f.data(), own.gains.gamma_f.data(), sizeof(double) * 32), 0);
   EXPECT_EQ(d.rotor_observer->decay_rate, own.decay_rate);

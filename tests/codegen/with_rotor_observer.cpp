@@ -9,6 +9,7 @@
 #include "codegen/design_file.hpp"
 #include "design/cli/common_options.hpp"
 #include "design/runs/rotor_observer_design.hpp"
+#include "design/spec/spec.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -20,7 +21,10 @@ int main(int argc, char** argv) {
     std::ostringstream text;
     text << in.rdbuf();
     rotorforge::codegen::Design d = rotorforge::codegen::read_design_json(text.str(), argv[1]);
-    const rotorforge::runs::RotorObserverDesign& r = rotorforge::runs::rotor_observer_for(d.vehicle, d.sample_period);
+    // The noise the Gammas are chosen under: the built-in spec's sensors (verification.sensor_noise),
+    // which examples/paper.yaml, the spec of these designs, keeps.
+    const rotorforge::runs::RotorObserverDesign& r = rotorforge::runs::rotor_observer_for(
+        d.vehicle, d.sample_period, rotorforge::runs::rotor_measurement_noise(rotorforge::spec::load_spec("")));
     d.rotor_observer = rotorforge::cli::rotor_observer_block(r, d.sample_period);
     std::ofstream out(argv[2], std::ios::binary);
     out << rotorforge::codegen::write_design_json(d);

@@ -26,8 +26,9 @@ TEST(ObserverSelection, ChoosesTheCheapestCertifiedCandidate) {
   o.decay_rates = {0.5, 2.0};
   // WHEN Gamma and the decay rate are selected
   const ObserverSelection s = select_observer(selection_takeoff(), o);
-  // THEN every pair was tried, the chosen one is certified, and no certified one costs less
-  ASSERT_EQ(s.candidates.size(), 6u);
+  // THEN every (Gamma, decay rate, LMI objective) was tried, the chosen one is certified, and
+  // no certified one costs less
+  ASSERT_EQ(s.candidates.size(), 12u);
   EXPECT_TRUE(s.best().certified);
   for (const SelectionCandidate& c : s.candidates)
     if (c.certified) {
@@ -48,6 +49,7 @@ TEST(ObserverSelection, HigherGammaTracksBetterAndAmplifiesTheNoise) {
   SelectionOptions o;
   o.gammas = {10.0, 100.0, 1000.0, 10000.0};
   o.decay_rates = {8.0};
+  o.objectives = {ObjectiveKind::feasibility};
   const ObserverSelection s = select_observer(selection_takeoff(), o);
   for (std::size_t i = 1; i < s.candidates.size(); ++i) {
     const SelectionCandidate &lo = s.candidates[i - 1], &hi = s.candidates[i];
@@ -172,6 +174,83 @@ TEST(EstimationCost, SettlingTimesFollowTheScenarioMetricsDefinition) {
   EXPECT_NEAR(fast.rms, estimation_rms(p, d.L, 3000.0 * d.F, steps, run), 0.0);
   const EstimationResult slow = estimation_result(p, d.L, 1e-3 * d.F, steps, run);
   EXPECT_TRUE(std::isnan(slow.settling_times.front()));
+}
+
+TEST(ObserverSelection, TheMinGainObjectiveIsAGridDimensionWithASmallerGain) {
+  // GIVEN a part of the grid around the built-in design's choice, with both LMI objectives
+  SelectionOptions o;
+  o.gammas = {1000.0, 1778.3};
+  o.decay_rates = {4.0, 16.0};
+  ObserverProblem p = selection_takeoff();
+  p.requirements.step_settling_time = 1.0;
+  p.requirements.sine_rms_error = 5e-3;
+  // WHEN the selection runs
+  const ObserverSelection s = select_observer(p, o);
+  // THEN every (decay rate, objective, Gamma) is a candidate, in that order
+  ASSERT_EQ(s.candidates.size(), 8u);
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(s.candidates[i].objective, (i / 2) % 2 ? ObjectiveKind::min_gain : ObjectiveKind::feasibility) << i;
+    ASSERT_TRUE(s.candidates[i].certified) << i << ": " << s.candidates[i].rejected;
+  }
+  // AND at each decay rate the min-gain solution has a gain no larger than the feasibility one's
+  // (it minimises a bound on ||L||), and the same Gamma with it passes on less noise
+  for (std::size_t a = 0; a < 2; ++a) {
+    const SelectionCandidate &any = s.candidates[4 * a], &min = s.candidates[4 * a + 2];
+    EXPECT_EQ(any.gamma, min.gamma);
+    EXPECT_LE(min.gain_norm, any.gain_norm * (1.0 + 1e-6)) << any.decay_rate;
+  }
+  // AND the chosen one is the least noisy cost of those that meet the requirements, whichever
+  // objective it has; the design carries that objective
+  for (const SelectionCandidate& c : s.candidates)
+    if (c.meets_requirements) {
+      EXPECT_GE(c.noisy_error, s.best().noisy_error);
+    }
+  EXPECT_EQ(s.design.problem.objective.kind, s.best().objective);
+  const Certificate again =
+      certify(s.design.problem, ObserverGains{s.design.P, s.design.Y, s.design.F, s.design.L}, s.design.objective_value);
+  EXPECT_TRUE(again.passed) << again.first_failure << ": " << again.reason;
+}
+
+TEST(ObserverSelection, PerChannelGammasOnTheTakeoffModelAreTheGridsChoice) {
+  // One channel: the per-channel search at the take-off problem's own LMI objective is the
+  // grid over Gamma alone, and its choice is the least cost of that grid.
+  ObserverProblem p = selection_takeoff();
+  p.Gamma = Eigen::MatrixXd::Constant(1, 1, 10.0);
+  SelectionOptions o;
+  o.gammas = {10.0, 100.0, 1000.0};
+  const ObserverSelection s = select_channel_gammas(p, o);
+  ASSERT_EQ(s.channels.size(), 1u);
+  ASSERT_EQ(s.candidates.size(), 3u);
+  for (const SelectionCandidate& c : s.candidates) {
+    EXPECT_TRUE(c.certified);
+    EXPECT_GE(c.noisy_error, s.channels[0].noisy_error);
+  }
+  EXPECT_EQ(s.design.problem.Gamma(0, 0), s.channels[0].gamma);
+  // Other sizes are refused, naming the observer.
+  ObserverProblem q = selection_takeoff();
+  q.A = Eigen::MatrixXd::Identity(3, 3);
+  EXPECT_THROW(select_channel_gammas(q, o), InputError);
+}
+
+TEST(EstimationCost, ANoisyRunIsTheNoiseFreeRunPlusTheNoiseAlone) {
+  // The linearity the selection's cost uses: f^ - f of a noisy run equals, sample by sample,
+  // the noise-free run's plus the error of the noise alone.
+  ObserverProblem p = selection_takeoff();
+  p.objective.kind = ObjectiveKind::feasibility;
+  p.objective.decay_rate = 4.0;
+  const ObserverDesign d = design_observer(p);
+  const FaultSignal steps{"steps", sim::FaultSpec::paper_steps()};
+  const FaultSignal none{"none", sim::FaultSpec{}};
+  EstimationRun noisy{25.0, true, 1, 0, true}, clean{25.0, false, 1, 0, true};
+  const EstimationResult a = estimation_result(p, d.L, 1000.0 * d.F, steps, noisy);
+  const EstimationResult b = estimation_result(p, d.L, 1000.0 * d.F, steps, clean);
+  const EstimationResult n = estimation_result(p, d.L, 1000.0 * d.F, none, noisy);
+  ASSERT_EQ(a.errors.size(), b.errors.size());
+  ASSERT_EQ(a.errors.size(), n.errors.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.errors.size(); ++k) worst = std::max(worst, std::fabs(a.errors[k] - b.errors[k] - n.errors[k]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(n.rms, 1e-3);
 }
 
 }  // namespace

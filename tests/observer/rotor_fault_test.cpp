@@ -40,7 +40,7 @@ TEST(RotorFaultObserver, TheDesignForTheSpecsVehicleIsCertifiedForTheSampledObse
   EXPECT_EQ(p.A.rows(), 8);
   EXPECT_EQ(p.E.cols(), 4);
   // and the stored design is that design's gain
-  const runs::RotorObserverDesign& stored = runs::rotor_observer_for(s.vehicle, s.controller.sample_period);
+  const runs::RotorObserverDesign& stored = runs::rotor_observer_for(s, s.controller.sample_period);
   for (int i = 0; i < 8; ++i)
     for (int j = 0; j < 8; ++j) EXPECT_DOUBLE_EQ(stored.gains.L[i * 8 + j], d.L(i, j));
 }
@@ -100,6 +100,83 @@ TEST(RotorFaultObserver, WithoutCompensationTheObserverOnlyWatches) {
   EXPECT_EQ(a.metrics.rms_position_error, b.metrics.rms_position_error);
   EXPECT_EQ(a.metrics.max_position_error, b.metrics.max_position_error);
   ASSERT_TRUE(b.metrics.input_faults.present);
+}
+
+}  // namespace
+}  // namespace rotorforge
+
+
+namespace rotorforge {
+namespace {
+
+TEST(RotorObserverGamma, EachChannelTakesTheLeastNoisyCostThatMeetsTheFlightRequirements) {
+  // GIVEN the built-in spec's vehicle, sample period and sensor noise (verification.sensor_noise)
+  const spec::Spec s = spec::load_spec("");
+  const runs::RotorObserverDesign& d = runs::rotor_observer_for(s, s.controller.sample_period);
+  const observer::ObserverSelection& sel = d.selection;
+  // THEN every channel has a choice, on the grid, that meets the requirements
+  ASSERT_EQ(sel.channel_chosen.size(), 4u);
+  ASSERT_EQ(sel.channels.size(), 4u);
+  EXPECT_EQ(sel.candidates.size(), 4u * runs::rotor_observer_gammas().size());
+  EXPECT_TRUE(sel.requirements_met);
+  for (int ch = 0; ch < 4; ++ch) {
+    const observer::SelectionCandidate& chosen = sel.candidates[sel.channel_chosen[static_cast<std::size_t>(ch)]];
+    EXPECT_EQ(chosen.channel, ch);
+    EXPECT_TRUE(chosen.certified && chosen.meets_requirements);
+    EXPECT_EQ(d.gamma[static_cast<std::size_t>(ch)], chosen.gamma);
+    EXPECT_LE(sel.channels[static_cast<std::size_t>(ch)].step_settling_time, runs::kRotorObserverSettlingTime);
+    EXPECT_LE(sel.channels[static_cast<std::size_t>(ch)].sine_error, runs::kRotorObserverSineError);
+    const observer::SelectionCandidate* former = nullptr;
+    for (const observer::SelectionCandidate& c : sel.candidates) {
+      if (c.channel != ch || !c.certified) continue;
+      // no candidate of the channel that meets the requirements costs less with the noise
+      if (c.meets_requirements) {
+        EXPECT_GE(c.noisy_error, chosen.noisy_error) << "channel " << ch + 1 << " Gamma " << c.gamma;
+      }
+      if (c.gamma == runs::kRotorObserverGamma) former = &c;
+    }
+    // and the former fixed Gamma = 1000 passes the sensors' noise on several times as strongly
+    ASSERT_NE(former, nullptr);
+    EXPECT_GT(former->noisy_error, 3.0 * chosen.noisy_error) << "channel " << ch + 1;
+    std::cout << "[ measured ] channel " << ch + 1 << ": Gamma " << chosen.gamma << ", RMS error "
+              << sel.channels[static_cast<std::size_t>(ch)].noise_free_error << " noise-free, "
+              << sel.channels[static_cast<std::size_t>(ch)].noisy_error << " with noise (Gamma 1000: "
+              << former->noisy_error << ")\n";
+  }
+  // AND the shipped design runs Gamma F with those Gammas, certified for the sampled observer
+  const observer::ObserverDesign& od = sel.design;
+  EXPECT_TRUE(od.certificate.passed) << od.certificate.reason;
+  EXPECT_NE(od.certificate.find("discrete_lyapunov"), nullptr);
+  const Eigen::MatrixXd gf = od.gamma_f();
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(od.problem.Gamma(i, i), d.gamma[static_cast<std::size_t>(i)]);
+    for (int j = 0; j < 8; ++j) EXPECT_EQ(d.gains.gamma_f[static_cast<std::size_t>(i * 8 + j)], gf(i, j));
+  }
+  std::cout << "[ measured ] per-channel selection: " << sel.candidates.size() << " candidates in " << sel.seconds
+            << " s\n";
+}
+
+TEST(RotorObserverGamma, AGammaThatMissesTheSineRequirementAlsoMissesTheFlightsSettling) {
+  // GIVEN the shipped all-rotor observer and the same observer with Gamma = 100 on every
+  // channel, the grid's largest Gamma below the chosen one that fails the sine requirement
+  const spec::Spec s = spec::load_spec("");
+  const runs::RotorObserverDesign& d = runs::rotor_observer_for(s, s.controller.sample_period);
+  const observer::ObserverDesign& od = d.selection.design;
+  runs::RotorObserverGains slow = d.gains;
+  const Eigen::MatrixXd gf = 100.0 * od.F;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 8; ++j) slow.gamma_f[static_cast<std::size_t>(i * 8 + j)] = gf(i, j);
+  runs::RunOptions ro;
+  ro.record_trace = false;
+  ro.rotor_observer = &slow;
+  // WHEN the compensated rotor-1 loss is flown with it
+  const sim::SimulationResult r = runs::run_scenario(s, runs::scenario_by_name(s, "helix-rotor1-loss-40-ftc"), ro);
+  // THEN a reached channel's estimate leaves its 5 % band for longer than 1.5 s, where the
+  // chosen Gammas settle (RotorFaultObserver.ALostRotor...): the requirement is the flight's
+  bool slow_channel = false;
+  for (int i = 1; i < 4; ++i) slow_channel = slow_channel || !(r.metrics.input_faults.settling_time[static_cast<std::size_t>(i)] <= 1.5);
+  EXPECT_TRUE(slow_channel);
+  EXPECT_GT(d.gamma[1], 100.0);
 }
 
 }  // namespace

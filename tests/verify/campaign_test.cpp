@@ -189,7 +189,7 @@ TEST(CampaignRotorObserver, TheShippedAllRotorObserverIsWhatTheRotorLossScenario
   // WHEN a draw flies with no shipped observer (the one designed for the vehicle), with a copy
   // of that design, and with the design's learning rate a hundred times slower
   const DrawResult designed = run_draw(setup, 0);
-  runs::RotorObserverGains same = runs::rotor_observer_for(s.vehicle, s.controller.sample_period).gains;
+  runs::RotorObserverGains same = runs::rotor_observer_for(s, s.controller.sample_period).gains;
   setup.rotor_observer = &same;
   const DrawResult copy = run_draw(setup, 0);
   runs::RotorObserverGains slow = same;
