@@ -62,7 +62,7 @@ namespace {
 // strict like the rest; each channel's chosen gamma must be the Gamma the block runs.
 void check_selection(const Json& sel, const std::vector<double>& gamma, const JsonFields& in, const std::string& sp) {
   in.only(sel, {"channels", "measurement_noise", "noise_sample_time", "requirements", "requirements_met",
-                "candidates", "certified_candidates", "seconds"},
+                "candidates", "certified_candidates"},
           sp);
   const std::string cp = JsonFields::child(sp, "channels");
   const Json& channels = in.field(sel, "channels", sp);
@@ -89,8 +89,8 @@ void check_selection(const Json& sel, const std::vector<double>& gamma, const Js
   const std::vector<double> noise = in.numbers(sel, "measurement_noise", sp, static_cast<std::size_t>(kN));
   for (std::size_t i = 0; i < noise.size(); ++i)
     if (!(noise[i] >= 0.0)) in.fail(JsonFields::element(JsonFields::child(sp, "measurement_noise"), i), "must be >= 0");
-  for (const char* k : {"noise_sample_time", "seconds"})
-    if (!(in.number(sel, k, sp) >= 0.0)) in.fail(JsonFields::child(sp, k), "must be >= 0");
+  if (!(in.number(sel, "noise_sample_time", sp) > 0.0))
+    in.fail(JsonFields::child(sp, "noise_sample_time"), "must be positive");
   if (sel.contains("requirements")) {
     const std::string rp = JsonFields::child(sp, "requirements");
     const Json& req = in.object(sel, "requirements", sp);

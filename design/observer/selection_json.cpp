@@ -68,7 +68,8 @@ nlohmann::ordered_json channel_selection_to_json(const ObserverSelection& s) {
   std::size_t certified = 0;
   for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;
   j["certified_candidates"] = certified;
-  j["seconds"] = s.seconds;
+  // No wall time: the block is part of every design.json, whose bytes a design repeats
+  // (report.md gives the selection time).
   return j;
 }
 

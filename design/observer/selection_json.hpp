@@ -6,7 +6,7 @@
 //   {"channels": [{"gamma", "noise_free_rms_error", "noisy_rms_error", "noise_rms_error",
 //    "step_settling_time", "meets_requirements"} per channel], "measurement_noise",
 //    "noise_sample_time", "requirements", "requirements_met", "candidates",
-//    "certified_candidates", "seconds"}
+//    "certified_candidates"} (no wall time: design.json's bytes repeat)
 // read back by codegen/rotor_observer_block.cpp.
 #pragma once
 

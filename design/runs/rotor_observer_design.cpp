@@ -80,7 +80,7 @@ observer::ObserverProblem rotor_observer_problem(const VehicleParams<double>& ve
 
 std::vector<double> rotor_observer_gammas() {
   std::vector<double> g;
-  for (int k = 4; k <= 16; ++k) g.push_back(std::pow(10.0, k / 4.0));
+  for (int k = 4; k <= 12; ++k) g.push_back(std::pow(10.0, k / 4.0));
   return g;
 }
 

@@ -19,7 +19,7 @@ namespace rotorforge::runs {
 
 // Where the per-channel search starts (every channel) and the fast law's integral weight:
 // the take-off observer's sigma; Gamma = 1000 settles the rotor-loss faults of the built-in
-// spec within 10 ms noise-free (docs/observer.md), the noise decides how far down to go.
+// spec within 10 ms noise-free (docs/observer.md), the sensors' noise decides how far down to go.
 constexpr double kRotorObserverGamma = 1000.0;
 constexpr double kRotorObserverSigma = 5.0;
 // What each channel's Gamma must do without noise (observer.requirements' figures): every step
@@ -30,8 +30,9 @@ constexpr double kRotorObserverSigma = 5.0;
 // error 0.020, leaves the band for 5.5 s; Gamma 178, 0.011, settles in 26 ms).
 constexpr double kRotorObserverSettlingTime = 1.5;  // [s]
 constexpr double kRotorObserverSineError = 0.015;   // RMS on 1.5 sin(t), t >= 10 s
-// The per-channel grid: Gamma = 10^(k/4), k = 4..16 (10 to 1e4; above, the sampled observer
-// tracks worse again at 1 kHz and the noise grows).
+// The per-channel grid: Gamma = 10^(k/4), k = 4..12 (10 to 1000, the former fixed Gamma). It
+// stops there: with compensation a faster estimate fights the attitude law (Gamma 3000
+// destabilised the helix, docs/observer.md), which the open-loop estimation cost cannot see.
 std::vector<double> rotor_observer_gammas();
 
 struct RotorObserverDesign {

@@ -138,7 +138,8 @@ TEST(DesignFile, OutOfRangeUnknownAndInconsistentFieldsAreRejected) {
   EXPECT_EQ(with([](Json& b) { b["observer"]["GammaF"][0][1] = 123.0; }), "observer.GammaF[0]");
   // The observer selection's block is optional, strict when present, and must name the Gamma
   // the observer runs.
-  const Json selection = {{"gamma", 10.0},          {"decay_rate", 1.0},         {"noise_free_rms_error", 0.1},
+  const Json selection = {{"gamma", 10.0},          {"decay_rate", 1.0},         {"objective", "min_gain"},
+                          {"noise_free_rms_error", 0.1},
                           {"noisy_rms_error", 0.2}, {"measurement_noise", {0.01, 0.02}}, {"candidates", 78},
                           {"certified_candidates", 78}, {"seconds", 0.5}};
   EXPECT_EQ(with([&](Json& b) { b["observer"]["selection"] = selection; }), "");
@@ -158,6 +159,17 @@ TEST(DesignFile, OutOfRangeUnknownAndInconsistentFieldsAreRejected) {
             }),
             "observer.selection.cost");
   EXPECT_EQ(with([](Json& b) { b["observer"]["selection"] = 1.0; }), "observer.selection");
+  // The LMI objective of the chosen candidate: one of the grid's two, named.
+  EXPECT_EQ(with([&](Json& b) {
+              b["observer"]["selection"] = selection;
+              b["observer"]["selection"]["objective"] = "hinf";
+            }),
+            "observer.selection.objective");
+  EXPECT_EQ(with([&](Json& b) {
+              b["observer"]["selection"] = selection;
+              b["observer"]["selection"].erase("objective");
+            }),
+            "observer.selection.objective");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["namespace"] = "class"; }), "codegen.namespace");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["header"] = "../x.hpp"; }), "codegen.header");
   EXPECT_EQ(with([](Json& b) { b["codegen"]["scalar"] = "half"; }), "codegen.scalar");

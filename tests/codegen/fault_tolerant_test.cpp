@@ -280,6 +280,14 @@ TEST(FaultTolerantHeader, TheBlockRoundTripsThroughDesignJsonBitForBit) {
   EXPECT_EQ(j["format_version"], codegen::kDesignFormatVersion);
   EXPECT_EQ(j["rotor_observer"]["A"].size(), 8u);
   EXPECT_EQ(j["rotor_observer"]["GammaF"][0].size(), 8u);
+  // The per-channel Gammas and their selection come back as written, and GammaF's rows are
+  // those Gammas times F (rows of F = E^T P have the scale of P, normalised to 1 on E^T P E).
+  ASSERT_EQ(back.rotor_observer->Gamma.size(), 4u);
+  EXPECT_EQ(back.rotor_observer->Gamma, d.rotor_observer->Gamma);
+  EXPECT_EQ(back.rotor_observer->selection, d.rotor_observer->selection);
+  EXPECT_EQ(j["rotor_observer"]["selection"]["channels"].size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(j["rotor_observer"]["selection"]["channels"][i]["gamma"], j["rotor_observer"]["Gamma"][i]);
 }
 
 // The field named when the design text with `edit` applied is rejected ("" if accepted).
@@ -306,7 +314,22 @@ TEST(FaultTolerantHeader, BadBlocksAreRejectedNamingTheField) {
       {"missing certificate", [](Json& b) { b.erase("certificate"); }, "rotor_observer.certificate"},
       {"missing decay rate", [](Json& b) { b["certificate"].erase("decay_rate"); },
        "rotor_observer.certificate.decay_rate"},
-      {"unknown key", [](Json& b) { b["Gamma"] = 1.0; }, "rotor_observer.Gamma"},
+      {"unknown key", [](Json& b) { b["gamma"] = 1.0; }, "rotor_observer.gamma"},
+      {"missing Gamma", [](Json& b) { b.erase("Gamma"); }, "rotor_observer.Gamma"},
+      {"Gamma a number", [](Json& b) { b["Gamma"] = 1.0; }, "rotor_observer.Gamma"},
+      {"Gamma with 3 channels", [](Json& b) { b["Gamma"].erase(3); }, "rotor_observer.Gamma"},
+      {"Gamma not positive", [](Json& b) { b["Gamma"][2] = 0.0; }, "rotor_observer.Gamma[2]"},
+      {"selection of another Gamma", [](Json& b) { b["selection"]["channels"][1]["gamma"] = 1.0; },
+       "rotor_observer.selection.channels[1].gamma"},
+      {"selection with 3 channels", [](Json& b) { b["selection"]["channels"].erase(3); },
+       "rotor_observer.selection.channels"},
+      {"selection unknown key", [](Json& b) { b["selection"]["cost"] = 1.0; }, "rotor_observer.selection.cost"},
+      {"selection channel unknown key", [](Json& b) { b["selection"]["channels"][0]["alpha"] = 1.0; },
+       "rotor_observer.selection.channels[0].alpha"},
+      {"selection error negative", [](Json& b) { b["selection"]["channels"][3]["noisy_rms_error"] = -1.0; },
+       "rotor_observer.selection.channels[3].noisy_rms_error"},
+      {"selection noise of 6 outputs", [](Json& b) { b["selection"]["measurement_noise"].erase(0); },
+       "rotor_observer.selection.measurement_noise"},
       {"A with 7 rows", [](Json& b) { b["A"].erase(b["A"].size() - 1); }, "rotor_observer.A"},
       {"B with 5 columns",
        [](Json& b) {
@@ -324,6 +347,8 @@ TEST(FaultTolerantHeader, BadBlocksAreRejectedNamingTheField) {
   };
   for (const Row& r : rows) EXPECT_EQ(ftc_rejected_field(r.edit), r.field) << r.why;
   EXPECT_EQ(ftc_rejected_field([](Json&) {}), "");
+  // The selection record is optional (a block made elsewhere need not carry it).
+  EXPECT_EQ(ftc_rejected_field([](Json& b) { b.erase("selection"); }), "");
 }
 
 TEST(FaultTolerantHeader, TheGeneratorChecksTheBlockAndWritesNothingOnBadInput) {
