@@ -1,5 +1,6 @@
 #include "design/observer/estimation_cost.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
