@@ -70,9 +70,12 @@ EstimationResult run_observer(const ObserverProblem& p, const Eigen::MatrixXd& L
   const Eigen::Matrix<double, N, 1> E = p.E.col(run.channel);
   const Eigen::Matrix<double, P, N> C = p.C;
   using State = Eigen::Matrix<double, N, 1>;
-  // dx/dt = A x + E f(t) (u = 0), RK4 over each sample period: the plant's ZOH-free fault is
-  // integrated, as the simulator's plant integrates it.
-  auto rhs = [&](const State& x, double t) -> State { return A * x + E * fault.value(t); };
+  // dx/dt = A x + E f (u = 0), RK4 over each sample period with the fault held at its value
+  // at the period's start, as the simulator's plant holds it (model::PlantInput::thrust_fault
+  // is set once per step): the estimate then follows the fault the scenarios fly, which lags
+  // f(t) by half a step on average (at 1 ms, 1.1e-3 RMS error on 1.5 sin t by itself).
+  double f_held = 0.0;
+  auto rhs = [&](const State& x, double) -> State { return A * x + E * f_held; };
   const double h = p.sample_period;
   const long steps = std::lround(run.duration / h);
   State x = State::Zero();
@@ -95,6 +98,7 @@ EstimationResult run_observer(const ObserverProblem& p, const Eigen::MatrixXd& L
     sum += err * err;
     if (run.keep_errors) errors.push_back(err);
     metrics.on_fault_sample(t, f, f_hat);
+    f_held = f;
     const State k1 = rhs(x, t), k2 = rhs(x + 0.5 * h * k1, t + 0.5 * h), k3 = rhs(x + 0.5 * h * k2, t + 0.5 * h),
                 k4 = rhs(x + h * k3, t + h);
     x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);

@@ -24,3 +24,9 @@ add_executable(rotorforge_observer_selection_tests observer_selection_test.cpp)
 target_link_libraries(rotorforge_observer_selection_tests PRIVATE rotorforge_observer GTest::gtest_main)
 target_compile_options(rotorforge_observer_selection_tests PRIVATE ${ROTORFORGE_WARNINGS})
 gtest_discover_tests(rotorforge_observer_selection_tests)
+
+# The selection's runs against the fault scenarios' flights (design/runs).
+add_executable(rotorforge_selection_flight_tests selection_flight_test.cpp)
+target_link_libraries(rotorforge_selection_flight_tests PRIVATE rotorforge_observer rotorforge_runs GTest::gtest_main)
+target_compile_options(rotorforge_selection_flight_tests PRIVATE ${ROTORFORGE_WARNINGS})
+gtest_discover_tests(rotorforge_selection_flight_tests)
