@@ -72,24 +72,24 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
   cs.push_back(
       make_condition("P_positive_definite", "min eig(P) / ||P|| > 0 (Theorem 4.1: P > 0)",
                      cert.min_eig_P / pn, Relation::greater, tol.strict,
-                     "P is not positive definite: min eig(P) = " + format_number(cert.min_eig_P)));
+                     [&] { return std::string("P is not positive definite: min eig(P) = ") + format_number(cert.min_eig_P); }));
   cert.lyapunov_max_eig = max_eig(q + q.transpose());
   cs.push_back(make_condition(
       "lyapunov_51", "max eig(P A + A^T P - Y C - C^T Y^T) / ||P|| < 0 (51)",
       cert.lyapunov_max_eig / pn, Relation::less, -tol.strict,
-      "P A + A^T P - Y C - C^T Y^T is not negative definite: its largest eigenvalue is " +
-          format_number(cert.lyapunov_max_eig)));
+      [&] { return std::string("P A + A^T P - Y C - C^T Y^T is not negative definite: its largest eigenvalue is ") +
+          format_number(cert.lyapunov_max_eig); }));
   cert.equality_residual = (p.E.transpose() * g.P - g.F * p.C).norm() / pn;
   cs.push_back(make_condition(
       "equality_51", "||E^T P - F C|| / ||P|| is zero to rounding (51)", cert.equality_residual,
       Relation::less, tol.equality,
-      "E^T P = F C does not hold: relative residual " + format_number(cert.equality_residual)));
+      [&] { return std::string("E^T P = F C does not hold: relative residual ") + format_number(cert.equality_residual); }));
   if (g.L) {
     const double scale = pn * L.norm() + g.Y.norm() + std::numeric_limits<double>::min();
     const double res = (g.P * L - g.Y).norm() / scale;
     cs.push_back(make_condition("gain_consistent", "L = P^-1 Y (52)", res, Relation::less,
                                 tol.equality,
-                                "the given L and Y disagree: ||P L - Y|| relative " + format_number(res)));
+                                [&] { return std::string("the given L and Y disagree: ||P L - Y|| relative ") + format_number(res); }));
   }
   if (p.law == Law::fast) {
     // The fast law's condition, derived in design_lmis.hpp.
@@ -101,15 +101,15 @@ void theorem_conditions(const ObserverProblem& p, const ObserverGains& g, const 
         "fast_law_lmi",
         "max eig([[He(Q), -Q^T E], [-E^T Q, -2 sigma E^T P E]]) / ||P|| < 0, Q = P A - Y C", v / pn,
         Relation::less, -tol.strict,
-        "the fast law's stability condition fails (largest eigenvalue " + format_number(v) +
-            "): raise sigma or lower the observer gain"));
+        [&] { return std::string("the fast law's stability condition fails (largest eigenvalue ") + format_number(v) +
+            "): raise sigma or lower the observer gain"; }));
   }
   const Eigen::VectorXcd poles = (p.A - L * p.C).eigenvalues();
   cert.poles.assign(poles.data(), poles.data() + poles.size());
   cert.spectral_abscissa = poles.real().maxCoeff();
   cs.push_back(make_condition(
       "observer_stable", "max Re eig(A - L C) < 0", cert.spectral_abscissa, Relation::less, 0.0,
-      "A - L C is not stable: spectral abscissa " + format_number(cert.spectral_abscissa)));
+      [&] { return std::string("A - L C is not stable: spectral abscissa ") + format_number(cert.spectral_abscissa); }));
 }
 
 void objective_conditions(const ObserverProblem& p, const ObserverGains& g, double value,
@@ -125,22 +125,22 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     const double v = max_eig(q + q.transpose() + 2.0 * alpha * g.P);
     cs.push_back(make_condition("decay_rate_lmi", "max eig(He(P A - Y C) + 2 alpha P) / ||P|| < 0",
                                 v / pn, Relation::less, -tol.strict,
-                                "the decay-rate condition fails at alpha = " + format_number(alpha)));
+                                [&] { return std::string("the decay-rate condition fails at alpha = ") + format_number(alpha); }));
     if (maximised)
       cs.push_back(make_condition(
           "decay_rate_requested", "the certified alpha reaches the requested decay_rate", alpha,
           Relation::greater, obj.decay_rate - 1e-12 * (1.0 + obj.decay_rate),
-          "alpha = " + format_number(alpha) + " is below the requested " + format_number(obj.decay_rate)));
+          [&] { return std::string("alpha = ") + format_number(alpha) + " is below the requested " + format_number(obj.decay_rate); }));
     cs.push_back(make_condition(
         "decay_rate_achieved", "-max Re eig(A - L C) >= alpha", -cert.spectral_abscissa,
         Relation::greater, alpha * (1.0 - 1e-9),
-        "the poles decay at " + format_number(-cert.spectral_abscissa) + " < alpha = " + format_number(alpha)));
+        [&] { return std::string("the poles decay at ") + format_number(-cert.spectral_abscissa) + " < alpha = " + format_number(alpha); }));
   }
   if (obj.kind == ObjectiveKind::min_gain) {
     const double ny = spectral_norm(g.Y);
     cs.push_back(make_condition("gain_bound", "||Y|| <= t, the reported gain bound", ny,
                                 Relation::less, value + tol.equality * std::max(value, pn),
-                                "||Y|| = " + format_number(ny) + " exceeds the bound " + format_number(value)));
+                                [&] { return std::string("||Y|| = ") + format_number(ny) + " exceeds the bound " + format_number(value); }));
   }
   if (obj.kind == ObjectiveKind::hinf) {
     // The bounded real lemma at the reported gamma (design_lmis.hpp), in Eigen alone.
@@ -151,7 +151,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     const double scale = std::max(1.0, pn);
     cs.push_back(make_condition("hinf_brl", "max eig([[He(P A - Y C) + I, Y], [Y^T, -gamma^2 I]]) / max(1, ||P||) < 0",
                                 v / scale, Relation::less, -tol.strict,
-                                "the bounded real lemma fails at gamma = " + format_number(value)));
+                                [&] { return std::string("the bounded real lemma fails at gamma = ") + format_number(value); }));
     // The least gamma with these P, Y: Schur complement of the (1,1) block.
     cert.hinf_gain = std::numeric_limits<double>::infinity();
     if (max_eig(he_i) < 0.0) {
@@ -160,8 +160,8 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     }
     cs.push_back(make_condition("hinf_gain", "the least gamma of the lemma with these P, Y is at most the reported one",
                                 cert.hinf_gain, Relation::less, value * (1.0 + 1e-9) + 1e-12,
-                                "the certified gain " + format_number(cert.hinf_gain) + " exceeds the reported " +
-                                    format_number(value)));
+                                [&] { return std::string("the certified gain ") + format_number(cert.hinf_gain) + " exceeds the reported " +
+                                    format_number(value); }));
   }
   if (obj.region.has_disk()) {
     const double c = *obj.region.disk_center, r = *obj.region.disk_radius;
@@ -172,7 +172,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     for (const auto& z : cert.poles) worst = std::max(worst, std::abs(z - c));
     cs.push_back(make_condition(
         "poles_in_disk", "max |eig(A - L C) - center| < radius", worst, Relation::less, r,
-        "a pole lies " + format_number(worst) + " from the disk center, radius " + format_number(r)));
+        [&] { return std::string("a pole lies ") + format_number(worst) + " from the disk center, radius " + format_number(r); }));
   }
   if (obj.region.has_sector()) {
     const double th = *obj.region.sector_half_angle_deg * M_PI / 180.0;
@@ -186,7 +186,7 @@ void objective_conditions(const ObserverProblem& p, const ObserverGains& g, doub
     cs.push_back(make_condition("poles_in_sector",
                                 "max angle of a pole from the negative real axis < theta [deg]",
                                 worst, Relation::less, *obj.region.sector_half_angle_deg,
-                                "a pole is " + format_number(worst) + " deg from the negative real axis"));
+                                [&] { return std::string("a pole is ") + format_number(worst) + " deg from the negative real axis"; }));
   }
 }
 
@@ -200,8 +200,13 @@ const Condition* Certificate::find(const std::string& name) const {
 
 Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
                     double objective_value, const CertificateTolerances& tol) {
+  return certify(problem, structural_conditions(problem), gains, objective_value, tol);
+}
+
+Certificate certify(const ObserverProblem& problem, const std::vector<Condition>& structural,
+                    const ObserverGains& gains, double objective_value, const CertificateTolerances& tol) {
   Certificate cert;
-  cert.conditions = structural_conditions(problem);
+  cert.conditions = structural;
   if (cert.conditions.front().passed) {
     const std::string mismatch = gain_mismatch(problem, gains);
     cert.conditions.push_back(

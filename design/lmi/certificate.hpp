@@ -65,5 +65,9 @@ struct Certificate {
 // gamma for hinf.
 Certificate certify(const ObserverProblem& problem, const ObserverGains& gains,
                     double objective_value, const CertificateTolerances& tol = {});
+// The same with the problem's structural_conditions(problem) already computed (they depend on
+// the problem alone; design_observer computes them once for all its solves).
+Certificate certify(const ObserverProblem& problem, const std::vector<Condition>& structural,
+                    const ObserverGains& gains, double objective_value, const CertificateTolerances& tol = {});
 
 }  // namespace rotorforge::observer

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace rotorforge::observer {
 
@@ -21,6 +23,17 @@ struct Condition {
 // Fills passed from value, relation and limit; explanation is kept only on failure.
 Condition make_condition(std::string name, std::string meaning, double value, Relation relation,
                          double limit, std::string explanation_if_failed);
+
+// The same with the explanation made only when the condition fails: a certificate checks
+// some twenty conditions per answer and nearly all hold, and formatting their numbers was a
+// measurable part of a small problem's design.
+template <class Explain, class = std::enable_if_t<std::is_invocable_r_v<std::string, Explain&>>>
+Condition make_condition(std::string name, std::string meaning, double value, Relation relation,
+                         double limit, Explain&& explain_if_failed) {
+  Condition c = make_condition(std::move(name), std::move(meaning), value, relation, limit, std::string());
+  if (!c.passed) c.explanation = explain_if_failed();
+  return c;
+}
 
 std::string relation_symbol(Relation r);
 

@@ -48,8 +48,8 @@ struct Attempt {
 };
 
 // One solve at decay rate alpha, scaled and certified.
-Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
-                ObserverDesign& acc) {
+Attempt attempt(const ObserverProblem& p, const std::vector<Condition>& structural, double alpha,
+                const DesignOptions& o, ObserverDesign& acc) {
   const ObserverLmi m = build_observer_lmi(p, alpha);
   lmi::SolveOptions so;
   so.strict_margin = o.strict_margin;
@@ -77,7 +77,7 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
   if (p.objective.kind == ObjectiveKind::decay_rate) a.value = alpha;
   if (m.t) a.value = k * s.value(*m.t)(0, 0);
   if (p.objective.kind == ObjectiveKind::hinf) a.value = std::sqrt(std::max(0.0, a.value));  // gamma
-  a.certificate = certify(p, a.gains, a.value, o.tolerances);
+  a.certificate = certify(p, structural, a.gains, a.value, o.tolerances);
   return a;
 }
 
@@ -97,11 +97,11 @@ Attempt attempt(const ObserverProblem& p, double alpha, const DesignOptions& o,
 }
 
 // The largest certified alpha in [lo, hi) by bisection; `best` holds the certified one at lo.
-Attempt maximise_decay_rate(const ObserverProblem& p, double lo, double hi, Attempt best,
-                            const DesignOptions& o, ObserverDesign& acc) {
+Attempt maximise_decay_rate(const ObserverProblem& p, const std::vector<Condition>& structural, double lo,
+                            double hi, Attempt best, const DesignOptions& o, ObserverDesign& acc) {
   for (int step = 0; step < o.max_bisection_steps && hi - lo > o.bisection_tolerance * hi; ++step) {
     const double mid = 0.5 * (lo + hi);
-    Attempt a = attempt(p, mid, o, acc);
+    Attempt a = attempt(p, structural, mid, o, acc);
     if (a.accepted()) {
       lo = mid;
       best = std::move(a);
@@ -124,12 +124,12 @@ ObserverDesign design_observer(const ObserverProblem& problem, const DesignOptio
   d.problem = problem;
   const Objective& obj = problem.objective;
   const double alpha0 = obj.decay_rate;  // a constraint for every objective
-  Attempt best = attempt(problem, alpha0, options, d);
+  Attempt best = attempt(problem, structural, alpha0, options, d);
   if (!best.accepted()) reject(problem, best, alpha0);
   if (obj.kind == ObjectiveKind::decay_rate && obj.region.has_disk()) {
     // Inside the disk |z - c| < r every pole has Re z > c - r, so alpha < r - c.
     const double hi = *obj.region.disk_radius - *obj.region.disk_center;
-    if (hi > alpha0) best = maximise_decay_rate(problem, alpha0, hi, std::move(best), options, d);
+    if (hi > alpha0) best = maximise_decay_rate(problem, structural, alpha0, hi, std::move(best), options, d);
   }
   d.P = best.gains.P;
   d.Y = best.gains.Y;

@@ -46,8 +46,8 @@ DiscreteMargins discrete_conditions(const ObserverProblem& p, const Eigen::Matri
   out.push_back(make_condition(
       "discrete_error_stable", "spectral radius of exp(h Ac), the error map of the observer that runs, < 1",
       m.spectral_radius, Relation::less, 1.0 - strict,
-      "the sampled observer's errors do not decay: spectral radius " + format_number(m.spectral_radius) +
-          " at h = " + format_number(h) + " s"));
+      [&] { return std::string("the sampled observer's errors do not decay: spectral radius ") + format_number(m.spectral_radius) +
+          " at h = " + format_number(h) + " s"; }));
   if (!(m.spectral_radius < 1.0)) return m;
   // Stein equation Phi^T X Phi - X = -I as (Phi^T (x) Phi^T - I) vec(X) = -vec(I).
   const Eigen::Index k = phi.rows();
@@ -64,8 +64,8 @@ DiscreteMargins discrete_conditions(const ObserverProblem& p, const Eigen::Matri
   out.push_back(make_condition(
       "discrete_lyapunov", "X > 0 and Phi^T X Phi - X < 0 for the Stein solution X (relative to ||X||)",
       ok ? m.lyapunov_max_eig : std::max(m.lyapunov_max_eig, -m.min_eig_X), Relation::less, -strict,
-      "no discrete Lyapunov matrix: min eig(X)/||X|| = " + format_number(m.min_eig_X) +
-          ", max eig(Phi^T X Phi - X)/||X|| = " + format_number(m.lyapunov_max_eig)));
+      [&] { return std::string("no discrete Lyapunov matrix: min eig(X)/||X|| = ") + format_number(m.min_eig_X) +
+          ", max eig(Phi^T X Phi - X)/||X|| = " + format_number(m.lyapunov_max_eig); }));
   return m;
 }
 

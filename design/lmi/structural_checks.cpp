@@ -105,22 +105,22 @@ std::vector<Condition> structural_conditions(const ObserverProblem& p) {
   out.push_back(
       make_condition("fault_directions_independent", "rank(E) equals the number of faults r",
                      rank_e, Relation::equal, r,
-                     "rank(E) = " + std::to_string(rank_e) + " < r = " + std::to_string(r) +
-                         ": some combination of faults moves no state, so it cannot be estimated"));
+                     [&] { return std::string("rank(E) = ") + std::to_string(rank_e) + " < r = " + std::to_string(r) +
+                         ": some combination of faults moves no state, so it cannot be estimated"; }));
   const int rank_ce = numerical_rank(p.C * p.E);
   out.push_back(make_condition(
       "rank_CE", "rank(CE) = rank(E), needed for E^T P = F C with P > 0", rank_ce, Relation::equal,
       rank_e,
-      "rank(CE) = " + std::to_string(rank_ce) + " < rank(E) = " + std::to_string(rank_e) +
+      [&] { return std::string("rank(CE) = ") + std::to_string(rank_ce) + " < rank(E) = " + std::to_string(rank_e) +
           ": a fault direction does not show in the measured output directly, and E^T P = F C "
-          "would need E^T P E = F C E to be positive definite, impossible when C E loses rank"));
+          "would need E^T P E = F C E to be positive definite, impossible when C E loses rank"; }));
   const auto modes = undetectable_modes(p.A, p.C);
   out.push_back(make_condition(
       "detectable", "(A, C) is detectable: every mode with Re >= 0 is observable (PBH test)",
       double(modes.size()), Relation::equal, 0.0,
-      "the mode(s) " + format_modes(modes) +
+      [&] { return std::string("the mode(s) ") + format_modes(modes) +
           " of A are not asymptotically stable and cannot be seen in y = C x, so no gain L makes "
-          "A - L C stable"));
+          "A - L C stable"; }));
   return out;
 }
 
