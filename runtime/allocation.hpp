@@ -73,14 +73,19 @@ class PrioritisedAllocation {
     find_vertices();
   }
 
+  // requested = B^-1 u, the W of rotors without limits.
+  void request(const T (&u)[4], T (&requested)[4]) const noexcept {
+    for (int i = 0; i < 4; ++i)
+      requested[i] = eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] +
+                     eff_.b_inv[i][3] * u[3];
+  }
+
   // requested = B^-1 u (unbounded); applied = the prioritised W within the limits.
   AllocationResult allocate(const T (&u)[4], T (&requested)[4], T (&applied)[4]) const noexcept {
     AllocationResult res{false, false, false, false};
-    for (int i = 0; i < 4; ++i) {
-      requested[i] = eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] +
-                     eff_.b_inv[i][3] * u[3];
+    request(u, requested);
+    for (int i = 0; i < 4; ++i)
       if (!(requested[i] >= lo_ && requested[i] <= hi_)) res.outside = true;
-    }
     if (!res.outside) {
       for (int i = 0; i < 4; ++i) applied[i] = requested[i];
       return res;

@@ -11,10 +11,28 @@
 #include <limits>
 
 #include "runtime/allocation.hpp"
+#include "runtime/lane_ops.hpp"
 #include "runtime/rotor_geometry.hpp"
 #include "runtime/vehicle.hpp"
 
 namespace rotorforge {
+
+// U = B W, the rotors' effect. Templated on the element type alone (B of one vehicle per
+// element) so that the batched plant applies the same map to SIMD lanes of vehicles.
+template <class T>
+inline void rotor_inputs(const T (&b)[4][4], const T (&w)[4], T (&u)[4]) noexcept {
+  for (int r = 0; r < 4; ++r) u[r] = b[r][0] * w[0] + b[r][1] * w[1] + b[r][2] * w[2] + b[r][3] * w[3];
+}
+
+// The gyroscopic rotor speed varpi = sum s_i Omega_i of W = Omega^2 (ERRATA item 1 for the
+// plus frame: Omega1 - Omega2 + Omega3 - Omega4); a W that is not positive counts as 0.
+template <class T>
+inline T rotor_gyro_speed(const T (&spin)[4], const T (&w)[4]) noexcept {
+  using std::sqrt;
+  T varpi = T(0);
+  for (int i = 0; i < 4; ++i) varpi += spin[i] * sqrt(LaneOps<T>::positive_part(w[i]));
+  return varpi;
+}
 
 template <class T>
 class Mixer {
@@ -39,25 +57,19 @@ class Mixer {
     return allocation_.allocate(u, requested, applied);
   }
 
+  // The requested W = B^-1 U alone: what rotors without limits would be given.
+  void request(const T (&u)[4], T (&requested)[4]) const noexcept { allocation_.request(u, requested); }
+
   // As allocate(); returns true when the requested W left [Omega_min^2, Omega_max^2].
   bool to_rotor_speeds_squared(const T (&u)[4], T (&requested)[4], T (&applied)[4]) const noexcept {
     return allocation_.allocate(u, requested, applied).outside;
   }
 
   // W -> U, the rotors' effect U = B W.
-  void to_inputs(const T (&w)[4], T (&u)[4]) const noexcept {
-    for (int r = 0; r < 4; ++r)
-      u[r] = eff_.b[r][0] * w[0] + eff_.b[r][1] * w[1] + eff_.b[r][2] * w[2] + eff_.b[r][3] * w[3];
-  }
+  void to_inputs(const T (&w)[4], T (&u)[4]) const noexcept { rotor_inputs(eff_.b, w, u); }
 
-  // The gyroscopic rotor speed varpi = sum s_i Omega_i (ERRATA item 1 for the plus frame:
-  // Omega1 - Omega2 + Omega3 - Omega4).
-  T gyro_speed(const T (&w)[4]) const noexcept {
-    using std::sqrt;
-    T varpi = T(0);
-    for (int i = 0; i < 4; ++i) varpi += eff_.spin[i] * sqrt(w[i] > T(0) ? w[i] : T(0));
-    return varpi;
-  }
+  // The gyroscopic rotor speed varpi = sum s_i Omega_i (rotor_gyro_speed above).
+  T gyro_speed(const T (&w)[4]) const noexcept { return rotor_gyro_speed(eff_.spin, w); }
 
   T max_rotor_speed_squared() const noexcept { return max_sq_; }
   T min_rotor_speed_squared() const noexcept { return min_sq_; }

@@ -48,6 +48,8 @@ class Plant {
   const VehicleParams<double>& params() const noexcept { return params_; }
   const PlantCoefficients<double>& coefficients() const noexcept { return coeff_; }
   PlantModel model() const noexcept { return model_; }
+  // The forward map of this plant's rotors (resolve() applies it).
+  const Mixer<double>& mixer() const noexcept { return mixer_; }
 
  private:
   VehicleParams<double> params_;

@@ -8,6 +8,8 @@
 
 #include "design/model/plant_equations.hpp"
 #include "design/sim/batch_lanes.hpp"
+#include "design/sim/simd_lane_ops.hpp"
+#include "runtime/mixer.hpp"
 
 namespace rotorforge::sim::detail {
 
@@ -25,9 +27,17 @@ void step_group(model::PlantModel m, const BatchCoefficients& c, BatchStep& s, d
   }
   k.rotor_inertia = at(c.rotor_inertia);
   k.mass = at(c.mass);
+  // Plant::resolve on the lanes: U = B W plus the thrust fault, and varpi (runtime/mixer.hpp).
+  V b[4][4], spin[4], w[4];
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) b[i][j] = at(c.rotor_b[i][j]);
+    spin[i] = at(c.rotor_spin[i]);
+    w[i] = at(s.w[i]);
+  }
   model::PlantForcing<V> f;
-  for (int i = 0; i < 4; ++i) f.u[i] = at(s.u[i]);
-  f.varpi = at(s.varpi);
+  rotor_inputs(b, w, f.u);
+  f.u[3] += at(s.thrust_fault);
+  f.varpi = rotor_gyro_speed(spin, w);
   for (int i = 0; i < 6; ++i) f.acceleration_disturbance[i] = at(s.d[i]);
   model::StateOf<V> x;
   for (int i = 0; i < kStateSize; ++i) x[i] = at(s.x[i]);

@@ -20,13 +20,16 @@ struct BatchCoefficients {
   double rotational_drag[3][kBatchLanes];
   double translational_drag[3][kBatchLanes];
   double mass[kBatchLanes];
+  double rotor_b[4][4][kBatchLanes];  // U = B W of each lane's rotors (Mixer::effectiveness)
+  double rotor_spin[4][kBatchLanes];
 };
 
-// What one step of a batch holds: the states, and the inputs resolved per lane.
+// What one step of a batch holds: the states and the plants' inputs (model::PlantInput per
+// lane; the group resolves them into U and varpi as Plant::resolve does).
 struct BatchStep {
   double x[kStateSize][kBatchLanes];
-  double u[4][kBatchLanes];
-  double varpi[kBatchLanes];
+  double w[4][kBatchLanes];
+  double thrust_fault[kBatchLanes];
   double d[6][kBatchLanes];
 };
 

@@ -22,7 +22,7 @@ bool cpu_has_avx2() noexcept {
 }  // namespace
 
 BatchPlant::BatchPlant(const std::array<const model::Plant*, kBatchLanes>& plants, Isa isa)
-    : plants_(plants), coeff_{}, avx2_(isa == Isa::kBest && cpu_has_avx2()) {
+    : coeff_{}, avx2_(isa == Isa::kBest && cpu_has_avx2()) {
   const model::Plant* first = nullptr;
   for (const model::Plant* p : plants)
     if (p && !first) first = p;
@@ -41,6 +41,11 @@ BatchPlant::BatchPlant(const std::array<const model::Plant*, kBatchLanes>& plant
     }
     coeff_.rotor_inertia[l] = k.rotor_inertia;
     coeff_.mass[l] = k.mass;
+    const RotorEffectiveness<double>& e = p->mixer().effectiveness();
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) coeff_.rotor_b[i][j][l] = e.b[i][j];
+      coeff_.rotor_spin[i][l] = e.spin[i];
+    }
   }
 }
 
@@ -50,16 +55,16 @@ void BatchPlant::step(const std::array<const model::PlantInput*, kBatchLanes>& i
   for (int l = 0; l < kBatchLanes && first < 0; ++l)
     if (x[l]) first = l;
   if (first < 0) return;
-  // Lane-major to SIMD-major; the input is resolved per lane (its plant's mixer) and held
-  // over the step, as rk4_step does.
+  // Lane-major to SIMD-major; the groups resolve each lane's input with its plant's rotors
+  // and hold it over the step, as rk4_step does.
   BatchStep s;
   for (int l = 0; l < kBatchLanes; ++l) {
     const int src = x[l] ? l : first;
-    const model::ResolvedInput r = plants_[src]->resolve(*in[src]);
+    const model::PlantInput& p = *in[src];
     for (int i = 0; i < kStateSize; ++i) s.x[i][l] = (*x[src])[i];
-    for (int i = 0; i < 4; ++i) s.u[i][l] = r.u[i];
-    s.varpi[l] = r.varpi;
-    for (int i = 0; i < 6; ++i) s.d[i][l] = r.acceleration_disturbance[i];
+    for (int i = 0; i < 4; ++i) s.w[i][l] = p.rotor_speed_squared[i];
+    s.thrust_fault[l] = p.thrust_fault;
+    for (int i = 0; i < 6; ++i) s.d[i][l] = p.acceleration_disturbance[i];
   }
 #if defined(ROTORFORGE_HAVE_AVX2_GROUP)
   if (avx2_) {

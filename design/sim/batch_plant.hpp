@@ -28,7 +28,6 @@ class BatchPlant {
   bool uses_avx2() const noexcept { return avx2_; }
 
  private:
-  std::array<const model::Plant*, kBatchLanes> plants_;
   BatchCoefficients coeff_;
   model::PlantModel model_ = model::PlantModel::kDesign;
   bool avx2_ = false;

@@ -131,9 +131,9 @@ class FlightLane {
     for (int i = 0; i < kStateSize; ++i) xa[i] = x_[i];
     if (noisy_sensors_) sensors_.corrupt(xa);
     cmd_ = ctrl_->update(xa, ref_);
-    // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout).
-    double unused[4];
-    nominal_mixer_.to_rotor_speeds_squared(cmd_.u, requested_, unused);
+    // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout); the
+    // allocation within limits is not needed here (the rotors' limits are applied below).
+    nominal_mixer_.request(cmd_.u, requested_);
     if (opt_->ideal_actuators) {
       for (int i = 0; i < 4; ++i) in_.rotor_speed_squared[i] = requested_[i];
     } else {
