@@ -130,22 +130,25 @@ class FlightLane {
     double xa[kStateSize];
     for (int i = 0; i < kStateSize; ++i) xa[i] = x_[i];
     if (noisy_sensors_) sensors_.corrupt(xa);
-    cmd_ = ctrl_->update(xa, ref_);
+    // Read from the returned command, held in cmd_ at the end: reading cmd_ right after the
+    // copy into it stalls on the stores (store forwarding), a measurable share of a step.
+    const Command<double> cmd = ctrl_->update(xa, ref_);
     // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout); the
     // allocation within limits is not needed here (the rotors' limits are applied below).
-    nominal_mixer_.request(cmd_.u, requested_);
+    nominal_mixer_.request(cmd.u, requested_);
     if (opt_->ideal_actuators) {
       for (int i = 0; i < 4; ++i) in_.rotor_speed_squared[i] = requested_[i];
     } else {
       for (int i = 0; i < 4; ++i) {
-        in_.rotor_speed_squared[i] = std::min(w_max_, std::max(w_min_, cmd_.rotor_speed_squared[i]));
+        in_.rotor_speed_squared[i] = std::min(w_max_, std::max(w_min_, cmd.rotor_speed_squared[i]));
         if (!(in_.rotor_speed_squared[i] == in_.rotor_speed_squared[i])) in_.rotor_speed_squared[i] = w_min_;
       }
     }
     if (k == 0) lag_.reset(in_.rotor_speed_squared);
     const double control_dt = per_control_ * opt_->step;
-    if constexpr (detail::has_yaw_target<Ctrl>::value) acc_.on_control_step(t_, control_dt, x_, ref_, cmd_, ctrl_->yaw_target());
-    else acc_.on_control_step(t_, control_dt, x_, ref_, cmd_);
+    if constexpr (detail::has_yaw_target<Ctrl>::value) acc_.on_control_step(t_, control_dt, x_, ref_, cmd, ctrl_->yaw_target());
+    else acc_.on_control_step(t_, control_dt, x_, ref_, cmd);
+    cmd_ = cmd;
     if constexpr (kFault) acc_.on_fault_sample(t_, f_, ctrl_->fault_estimate());
     if constexpr (kInputFault) {
       // The true input faults: what the damaged rotors take from the inputs the intact ones

@@ -19,6 +19,9 @@ NoiseSpec unit_band_limited(double sample_time, int channels, std::uint64_t seed
 
 BandLimitedNoise::BandLimitedNoise(const NoiseSpec& spec)
     : spec_(spec), stddev_(std::sqrt(spec.power / spec.sample_time)) {
+  // Without noise nothing is drawn (sample() writes zeros): the six seed_seq seedings, a
+  // visible share of a short run, are skipped.
+  if (!spec.enabled) return;
   for (int c = 0; c < 6; ++c) {
     // Distinct, reproducible streams per channel.
     std::seed_seq seq{static_cast<std::uint32_t>(spec.seed), static_cast<std::uint32_t>(spec.seed >> 32),

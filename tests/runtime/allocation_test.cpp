@@ -3,6 +3,7 @@
 // on random requests for the plus and X frames.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -147,6 +148,48 @@ TEST_P(Layouts, AllocationPropertiesOnRandomRequests) {
   }
   EXPECT_GT(saturated, 5000);
   EXPECT_GT(rp_reduced, 1000);
+}
+
+TEST_P(Layouts, WithoutAnUpperLimitOnlyTheLowerLimitBindsTheCollectiveAndTheYaw) {
+  // GIVEN rotors with a lower limit and none above WHEN requests leave the limits THEN the
+  // allocation is its three steps with only the lower bounds: roll and pitch kept, the
+  // collective raised to the highest (lo - d_i) / e_i, as much yaw as no rotor below lo
+  // allows; bit for bit (the divisions by the infinite upper limit are skipped).
+  const VehicleParams<double> p = vehicle();
+  const double lo = 200.0 * 200.0;
+  const Mixer<double> mixer(p, INFINITY, 200.0);
+  const RotorEffectiveness<double>& e = mixer.effectiveness();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> torque(-40.0, 40.0), thrust(-5.0, 30.0);
+  int outside = 0;
+  for (int n = 0; n < 5000; ++n) {
+    const double u[4] = {torque(rng), torque(rng), torque(rng), thrust(rng)};
+    double requested[4], applied[4];
+    const AllocationResult res = mixer.allocate(u, requested, applied);
+    if (!res.outside) continue;
+    ++outside;
+    EXPECT_FALSE(res.roll_pitch_reduced);
+    double d[4], mu_lo = -INFINITY;
+    for (int i = 0; i < 4; ++i) {
+      d[i] = e.b_inv[i][0] * u[0] + e.b_inv[i][1] * u[1];
+      mu_lo = std::max(mu_lo, (lo - d[i]) / e.b_inv[i][3]);
+    }
+    const double mu = u[3] < mu_lo ? mu_lo : u[3];
+    double w[4], wy[4], lambda = 1.0;
+    for (int i = 0; i < 4; ++i) {
+      w[i] = d[i] + mu * e.b_inv[i][3];
+      wy[i] = e.b_inv[i][2] * u[2];
+      if (wy[i] < 0) lambda = std::min(lambda, (lo - w[i]) / wy[i]);
+    }
+    if (!(lambda > 0)) lambda = 0;
+    EXPECT_EQ(res.thrust_adjusted, mu != u[3]);
+    EXPECT_EQ(res.yaw_reduced, lambda < 1);
+    for (int i = 0; i < 4; ++i) {
+      const double v = w[i] + lambda * wy[i];
+      EXPECT_EQ(applied[i], v >= lo ? v : lo) << "rotor " << i;
+    }
+  }
+  EXPECT_GT(outside, 1000);
 }
 
 TEST_P(Layouts, FeasibleRollPitchPolygonHasTheFrameShape) {

@@ -107,6 +107,9 @@ TEST(BatchEngine, BothSimdWidthsStepEachLaneAsTheScalarPlantDoes) {
       for (int i = 0; i < kStateSize; ++i) x0[l][i] = 0.05 * std::sin(1.0 + i + 3.0 * l);
       x0[l][kPsi] = 2.0 + l;  // past pi/4: the reduction at work
     }
+    // Ideal rotors pass on a request below zero; varpi counts it (and a zero) as no speed.
+    in[1].rotor_speed_squared[2] = -2.0e5;
+    in[3].rotor_speed_squared[0] = 0.0;
     const std::array<const model::Plant*, sim::kBatchLanes> lanes = {&plants[0], &plants[1], nullptr, &plants[3]};
     std::array<const model::PlantInput*, sim::kBatchLanes> inputs{};
     for (int l = 0; l < sim::kBatchLanes; ++l) inputs[l] = &in[l];
