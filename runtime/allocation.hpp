@@ -56,12 +56,6 @@ class PrioritisedAllocation {
     lo_ = lo;
     hi_ = hi;
     bounded_ = std::isfinite(hi);
-    // With hi = +infinity, (hi - d) / e is +infinity or NaN for e > 0 and never lowers mu_hi
-    // in step 2, nor (hi - w) / wy for wy > 0 lambda in step 3: those divisions are skipped
-    // (the paper's rotors without an upper limit), with the same result.
-    open_above_ = hi == std::numeric_limits<T>::infinity();
-    collective_open_ = open_above_;
-    for (int i = 0; i < 4; ++i) collective_open_ = collective_open_ && eff.b_inv[i][3] > T(0);
     vertex_count_ = 0;
     if (!eff.valid || !bounded_) return;
     // The twelve half-planes n . (r, p) <= b of the header comment.
@@ -81,17 +75,16 @@ class PrioritisedAllocation {
 
   // requested = B^-1 u, the W of rotors without limits.
   void request(const T (&u)[4], T (&requested)[4]) const noexcept {
-    for (int i = 0; i < 4; ++i)
-      requested[i] = eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] +
-                     eff_.b_inv[i][3] * u[3];
+    for (int i = 0; i < 4; ++i) requested[i] = request_row(i, u);
   }
 
   // requested = B^-1 u (unbounded); applied = the prioritised W within the limits.
   AllocationResult allocate(const T (&u)[4], T (&requested)[4], T (&applied)[4]) const noexcept {
     AllocationResult res{false, false, false, false};
-    request(u, requested);
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < 4; ++i) {
+      requested[i] = request_row(i, u);
       if (!(requested[i] >= lo_ && requested[i] <= hi_)) res.outside = true;
+    }
     if (!res.outside) {
       for (int i = 0; i < 4; ++i) applied[i] = requested[i];
       return res;
@@ -105,20 +98,12 @@ class PrioritisedAllocation {
     // 2. The collective nearest U4 with (r, p) and no yaw.
     T d[4];
     T mu_lo = -std::numeric_limits<T>::infinity(), mu_hi = std::numeric_limits<T>::infinity();
-    if (collective_open_) {
-      for (int i = 0; i < 4; ++i) {
-        d[i] = eff_.b_inv[i][0] * r + eff_.b_inv[i][1] * p;
-        const T low = (lo_ - d[i]) / eff_.b_inv[i][3];
-        if (low > mu_lo) mu_lo = low;
-      }
-    } else {
-      for (int i = 0; i < 4; ++i) {
-        d[i] = eff_.b_inv[i][0] * r + eff_.b_inv[i][1] * p;
-        const T e = eff_.b_inv[i][3];
-        const T low = (lo_ - d[i]) / e, high = (hi_ - d[i]) / e;
-        if (low > mu_lo) mu_lo = low;
-        if (high < mu_hi) mu_hi = high;
-      }
+    for (int i = 0; i < 4; ++i) {
+      d[i] = eff_.b_inv[i][0] * r + eff_.b_inv[i][1] * p;
+      const T e = eff_.b_inv[i][3];
+      const T low = (lo_ - d[i]) / e, high = (hi_ - d[i]) / e;
+      if (low > mu_lo) mu_lo = low;
+      if (high < mu_hi) mu_hi = high;
     }
     // On the polygon's boundary the interval is one point, which rounding may invert.
     if (mu_lo > mu_hi) mu_lo = mu_hi = T(0.5) * (mu_lo + mu_hi);
@@ -133,7 +118,6 @@ class PrioritisedAllocation {
       w[i] = d[i] + mu * eff_.b_inv[i][3];
       wy[i] = eff_.b_inv[i][2] * u[2];
       if (wy[i] > T(0)) {
-        if (open_above_) continue;
         const T room = (hi_ - w[i]) / wy[i];
         if (room < lambda) lambda = room;
       } else if (wy[i] < T(0)) {
@@ -158,6 +142,11 @@ class PrioritisedAllocation {
   const T* vertex(int i) const noexcept { return vertex_[i]; }
 
  private:
+  // W_i = (B^-1 u)_i.
+  T request_row(int i, const T (&u)[4]) const noexcept {
+    return eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] + eff_.b_inv[i][3] * u[3];
+  }
+
   bool inside(T r, T p) const noexcept {
     for (int k = 0; k < 12; ++k)
       if (n_[k][0] * r + n_[k][1] * p > b_[k]) return false;
@@ -235,8 +224,6 @@ class PrioritisedAllocation {
   RotorEffectiveness<T> eff_{};
   T lo_ = T(0), hi_ = std::numeric_limits<T>::infinity();
   bool bounded_ = false;
-  bool open_above_ = true;       // hi = +infinity
-  bool collective_open_ = true;  // and every e_i > 0
   T n_[12][2] = {};
   T b_[12] = {};
   T vertex_[kMaxVertices][2] = {};

@@ -11,8 +11,12 @@ namespace rotorforge {
 
 template <class T>
 struct LaneOps {
-  // v where v > 0, else 0 (also for NaN).
-  static T positive_part(T v) noexcept { return v > T(0) ? v : T(0); }
+  // v where v >= 0, else +0 (also for NaN): the part of v a square root takes. A -0 stays
+  // -0, whose square root -0 adds nothing to a sum (x + -0 = x, +0 + -0 = +0), so a sum of
+  // square roots is that of v > 0 ? v : 0. With >=, a v of exactly 0 (a rotor the
+  // allocation holds at a lower limit of 0, every other sample under chattering) takes the
+  // same branch as a positive one.
+  static T positive_part(T v) noexcept { return v >= T(0) ? v : T(0); }
 };
 
 }  // namespace rotorforge

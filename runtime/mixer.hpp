@@ -25,7 +25,7 @@ inline void rotor_inputs(const T (&b)[4][4], const T (&w)[4], T (&u)[4]) noexcep
 }
 
 // The gyroscopic rotor speed varpi = sum s_i Omega_i of W = Omega^2 (ERRATA item 1 for the
-// plus frame: Omega1 - Omega2 + Omega3 - Omega4); a W that is not positive counts as 0.
+// plus frame: Omega1 - Omega2 + Omega3 - Omega4); a W below 0 (or NaN) counts as 0.
 template <class T>
 inline T rotor_gyro_speed(const T (&spin)[4], const T (&w)[4]) noexcept {
   using std::sqrt;

@@ -15,6 +15,21 @@ namespace rotorforge {
 
 enum class Switching { kSign, kSaturation, kTanh };
 
+namespace detail {
+// sign(s) as the difference of two comparisons, without a branch: a sliding-mode law
+// chatters, so s changes sign from one sample to the next, and on a host CPU a branch on it
+// is mispredicted about as often as not. 1 - 0, 0 - 1 and 0 - 0 are exactly 1, -1 and +0
+// (also for NaN), the values of the nested comparisons in the float form below.
+template <class T>
+inline T sign_switch(T s) noexcept {
+  return T(s > T(0)) - T(s < T(0));
+}
+// float is the firmware's scalar: a Cortex-M4F has no floating-point select, and the
+// difference above costs it two conversions and about ten instructions more per axis than
+// the comparisons (the target's instruction budget, tests/target).
+inline float sign_switch(float s) noexcept { return s > 0.0f ? 1.0f : (s < 0.0f ? -1.0f : 0.0f); }
+}  // namespace detail
+
 // sw(s) for the given form. boundary_layer is Phi > 0; a Phi that is not positive (or NaN)
 // is the limit Phi -> 0 of both boundary-layer forms, i.e. sign(s).
 template <class T>
@@ -27,7 +42,7 @@ inline T switching_function(Switching form, T s, T boundary_layer) noexcept {
   if (form == Switching::kTanh && has_layer) {
     return std::tanh(s / boundary_layer);
   }
-  return s > T(0) ? T(1) : (s < T(0) ? T(-1) : T(0));
+  return detail::sign_switch(s);
 }
 
 }  // namespace rotorforge

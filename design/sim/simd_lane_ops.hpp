@@ -13,7 +13,7 @@ struct LaneOps<std::experimental::simd<E, Abi>> {
   using V = std::experimental::simd<E, Abi>;
   static V positive_part(V v) noexcept {
     V r = v;
-    where(!(v > V(0)), r) = V(0);
+    where(!(v >= V(0)), r) = V(0);
     return r;
   }
 };

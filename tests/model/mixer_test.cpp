@@ -8,6 +8,22 @@
 namespace rotorforge {
 namespace {
 
+TEST(Mixer, GyroSpeedCountsRotorsBelowZeroOrNaNAsStoppedAndSignedZerosAlike) {
+  // GIVEN rotor requests with a negative, a NaN, a +0 and a -0 entry WHEN varpi is formed
+  // THEN those rotors add nothing and the sum has the bits of the positive rotors' alone
+  const Mixer<double> mixer(paper_vehicle<double>(), INFINITY);
+  const double* spin = mixer.effectiveness().spin;
+  const double w[4] = {1.6e6, -2.0e5, 0.0, std::nan("")};
+  EXPECT_EQ(mixer.gyro_speed(w), 0.0 + spin[0] * std::sqrt(1.6e6));
+  const double zeros[4] = {-0.0, 0.0, -0.0, 0.0};
+  const double varpi = mixer.gyro_speed(zeros);
+  EXPECT_EQ(varpi, 0.0);
+  EXPECT_FALSE(std::signbit(varpi));
+  const double mixed[4] = {-0.0, 2.5e6, -0.0, 1.0e6};
+  const double plain[4] = {0.0, 2.5e6, 0.0, 1.0e6};
+  EXPECT_EQ(mixer.gyro_speed(mixed), mixer.gyro_speed(plain));
+}
+
 TEST(Mixer, RoundTripsInputsThroughSquaredRotorSpeeds) {
   const Mixer<double> mixer(paper_vehicle<double>(), INFINITY);
   std::mt19937 rng(7);

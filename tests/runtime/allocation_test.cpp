@@ -154,7 +154,7 @@ TEST_P(Layouts, WithoutAnUpperLimitOnlyTheLowerLimitBindsTheCollectiveAndTheYaw)
   // GIVEN rotors with a lower limit and none above WHEN requests leave the limits THEN the
   // allocation is its three steps with only the lower bounds: roll and pitch kept, the
   // collective raised to the highest (lo - d_i) / e_i, as much yaw as no rotor below lo
-  // allows; bit for bit (the divisions by the infinite upper limit are skipped).
+  // allows; bit for bit (the bounds the infinite upper limit gives never bind).
   const VehicleParams<double> p = vehicle();
   const double lo = 200.0 * 200.0;
   const Mixer<double> mixer(p, INFINITY, 200.0);

@@ -16,6 +16,21 @@ TEST(Switching, SignIsThePrintedDiscontinuousSwitch) {
   EXPECT_EQ(switching_function(Switching::kSign, 3.0, 0.1), 1.0);
 }
 
+TEST(Switching, SignAtZeroAndNaNIsPositiveZeroInBothScalars) {
+  // GIVEN the branch-free sign WHEN s is +0, -0 or NaN THEN sw is +0 exactly (the bits of
+  // the printed sign(0) = 0), in double and in float
+  for (double s : {0.0, -0.0, std::nan("")}) {
+    const double d = switching_function(Switching::kSign, s, 0.0);
+    EXPECT_EQ(d, 0.0);
+    EXPECT_FALSE(std::signbit(d));
+    const float f = switching_function(Switching::kSign, static_cast<float>(s), 0.0f);
+    EXPECT_EQ(f, 0.0f);
+    EXPECT_FALSE(std::signbit(f));
+  }
+  EXPECT_EQ(switching_function(Switching::kSign, -1e-30f, 0.0f), -1.0f);
+  EXPECT_EQ(switching_function(Switching::kSign, 1e-30f, 0.0f), 1.0f);
+}
+
 TEST(Switching, SaturationIsLinearInsideTheLayerAndSignOutside) {
   // GIVEN a boundary layer Phi = 0.2
   const double phi = 0.2;
