@@ -73,12 +73,16 @@ class PrioritisedAllocation {
     find_vertices();
   }
 
+  // requested = B^-1 u, the W of rotors without limits.
+  void request(const T (&u)[4], T (&requested)[4]) const noexcept {
+    for (int i = 0; i < 4; ++i) requested[i] = request_row(i, u);
+  }
+
   // requested = B^-1 u (unbounded); applied = the prioritised W within the limits.
   AllocationResult allocate(const T (&u)[4], T (&requested)[4], T (&applied)[4]) const noexcept {
     AllocationResult res{false, false, false, false};
     for (int i = 0; i < 4; ++i) {
-      requested[i] = eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] +
-                     eff_.b_inv[i][3] * u[3];
+      requested[i] = request_row(i, u);
       if (!(requested[i] >= lo_ && requested[i] <= hi_)) res.outside = true;
     }
     if (!res.outside) {
@@ -138,6 +142,11 @@ class PrioritisedAllocation {
   const T* vertex(int i) const noexcept { return vertex_[i]; }
 
  private:
+  // W_i = (B^-1 u)_i.
+  T request_row(int i, const T (&u)[4]) const noexcept {
+    return eff_.b_inv[i][0] * u[0] + eff_.b_inv[i][1] * u[1] + eff_.b_inv[i][2] * u[2] + eff_.b_inv[i][3] * u[3];
+  }
+
   bool inside(T r, T p) const noexcept {
     for (int k = 0; k < 12; ++k)
       if (n_[k][0] * r + n_[k][1] * p > b_[k]) return false;
