@@ -53,6 +53,18 @@ Json observer_to_json(const ObserverDesign& o) {
   return j;
 }
 
+void check_selection_common(const Json& sel, const JsonFields& in, const std::string& sp) {
+  if (sel.contains("requirements")) {
+    const std::string rp = JsonFields::child(sp, "requirements");
+    const Json& req = in.object(sel, "requirements", sp);
+    in.only(req, {"step_settling_time", "sine_rms_error"}, rp);
+    for (const char* k : {"step_settling_time", "sine_rms_error"})
+      if (req.contains(k) && !(in.number(req, k, rp) > 0.0)) in.fail(JsonFields::child(rp, k), "must be > 0");
+  }
+  for (const char* k : {"candidates", "certified_candidates"})
+    if (in.integer(sel, k, sp) < 0) in.fail(JsonFields::child(sp, k), "must be >= 0");
+}
+
 ObserverLawFields observer_law_from_json(const Json& block, const JsonFields& in, const std::string& path) {
   ObserverLawFields f;
   f.law = in.string(block, "law", path);
@@ -147,17 +159,9 @@ ObserverDesign observer_from_json(const Json& block, const JsonFields& in, const
       if (sel.contains(k) && !(k == std::string("step_settling_time") && sel[k].is_null()) &&
           !(in.number(sel, k, sp) >= 0.0))
         in.fail(JsonFields::child(sp, k), "must be >= 0");
-    if (sel.contains("requirements")) {
-      const std::string rp = JsonFields::child(sp, "requirements");
-      const Json& req = in.object(sel, "requirements", sp);
-      in.only(req, {"step_settling_time", "sine_rms_error"}, rp);
-      for (const char* k : {"step_settling_time", "sine_rms_error"})
-        if (req.contains(k) && !(in.number(req, k, rp) > 0.0)) in.fail(JsonFields::child(rp, k), "must be > 0");
-      in.boolean(sel, "requirements_met", sp);
-    }
+    check_selection_common(sel, in, sp);
+    if (sel.contains("requirements")) in.boolean(sel, "requirements_met", sp);
     in.numbers(sel, "measurement_noise", sp, static_cast<std::size_t>(p));
-    for (const char* k : {"candidates", "certified_candidates"})
-      if (in.integer(sel, k, sp) < 0) in.fail(JsonFields::child(sp, k), "must be >= 0");
     // What is flown is Gamma: the selection must say the same.
     if (r == 1 && std::fabs(in.number(sel, "gamma", sp) - o.Gamma.at(0, 0)) > 1e-12 * o.Gamma.at(0, 0))
       in.fail(JsonFields::child(sp, "gamma"), "differs from Gamma, the learning rate the observer runs");

@@ -31,4 +31,9 @@ struct ObserverLawFields {
 };
 ObserverLawFields observer_law_from_json(const Json& block, const JsonFields& in, const std::string& path);
 
+// The parts both blocks' `selection` share, checked alike: the optional `requirements`
+// ({step_settling_time, sine_rms_error}, each > 0) and the counters `candidates`,
+// `certified_candidates` (>= 0). `path` is the selection's.
+void check_selection_common(const Json& selection, const JsonFields& in, const std::string& path);
+
 }  // namespace rotorforge::codegen

@@ -91,16 +91,8 @@ void check_selection(const Json& sel, const std::vector<double>& gamma, const Js
     if (!(noise[i] >= 0.0)) in.fail(JsonFields::element(JsonFields::child(sp, "measurement_noise"), i), "must be >= 0");
   if (!(in.number(sel, "noise_sample_time", sp) > 0.0))
     in.fail(JsonFields::child(sp, "noise_sample_time"), "must be positive");
-  if (sel.contains("requirements")) {
-    const std::string rp = JsonFields::child(sp, "requirements");
-    const Json& req = in.object(sel, "requirements", sp);
-    in.only(req, {"step_settling_time", "sine_rms_error"}, rp);
-    for (const char* k : {"step_settling_time", "sine_rms_error"})
-      if (req.contains(k) && !(in.number(req, k, rp) > 0.0)) in.fail(JsonFields::child(rp, k), "must be > 0");
-  }
+  check_selection_common(sel, in, sp);
   in.boolean(sel, "requirements_met", sp);
-  for (const char* k : {"candidates", "certified_candidates"})
-    if (in.integer(sel, k, sp) < 0) in.fail(JsonFields::child(sp, k), "must be >= 0");
 }
 
 }  // namespace

@@ -4,6 +4,32 @@
 
 namespace rotorforge::observer {
 
+namespace {
+
+// The parts both selection blocks write alike.
+nlohmann::ordered_json requirements_json(const EstimationRequirements& r) {
+  nlohmann::ordered_json req;
+  if (r.step_settling_time) req["step_settling_time"] = *r.step_settling_time;
+  if (r.sine_rms_error) req["sine_rms_error"] = *r.sine_rms_error;
+  return req;
+}
+
+nlohmann::ordered_json noise_json(const ObserverSelection& s) {
+  nlohmann::ordered_json noise = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
+    noise.push_back(s.design.problem.measurement_noise(i));
+  return noise;
+}
+
+void counts_json(const ObserverSelection& s, nlohmann::ordered_json& j) {
+  j["candidates"] = s.candidates.size();
+  std::size_t certified = 0;
+  for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;
+  j["certified_candidates"] = certified;
+}
+
+}  // namespace
+
 nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
   nlohmann::ordered_json j;
   const SelectionCandidate& b = s.best();
@@ -19,20 +45,11 @@ nlohmann::ordered_json selection_to_json(const ObserverSelection& s) {
   j["sine_rms_error"] = b.sine_error;
   j["sine_frequency"] = s.requirements.sine_frequency;
   if (s.requirements.any()) {
-    nlohmann::ordered_json req;
-    if (s.requirements.step_settling_time) req["step_settling_time"] = *s.requirements.step_settling_time;
-    if (s.requirements.sine_rms_error) req["sine_rms_error"] = *s.requirements.sine_rms_error;
-    j["requirements"] = req;
+    j["requirements"] = requirements_json(s.requirements);
     j["requirements_met"] = s.requirements_met;
   }
-  nlohmann::ordered_json noise = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
-    noise.push_back(s.design.problem.measurement_noise(i));
-  j["measurement_noise"] = noise;
-  j["candidates"] = s.candidates.size();
-  std::size_t certified = 0;
-  for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;
-  j["certified_candidates"] = certified;
+  j["measurement_noise"] = noise_json(s);
+  counts_json(s, j);
   j["seconds"] = s.seconds;
   return j;
 }
@@ -52,22 +69,11 @@ nlohmann::ordered_json channel_selection_to_json(const ObserverSelection& s) {
     channels.push_back(e);
   }
   j["channels"] = channels;
-  nlohmann::ordered_json noise = nlohmann::ordered_json::array();
-  for (Eigen::Index i = 0; i < s.design.problem.measurement_noise.size(); ++i)
-    noise.push_back(s.design.problem.measurement_noise(i));
-  j["measurement_noise"] = noise;
+  j["measurement_noise"] = noise_json(s);
   j["noise_sample_time"] = s.design.problem.noise_sample_time;
-  if (s.requirements.any()) {
-    nlohmann::ordered_json req;
-    if (s.requirements.step_settling_time) req["step_settling_time"] = *s.requirements.step_settling_time;
-    if (s.requirements.sine_rms_error) req["sine_rms_error"] = *s.requirements.sine_rms_error;
-    j["requirements"] = req;
-  }
+  if (s.requirements.any()) j["requirements"] = requirements_json(s.requirements);
   j["requirements_met"] = s.requirements_met;
-  j["candidates"] = s.candidates.size();
-  std::size_t certified = 0;
-  for (const SelectionCandidate& c : s.candidates) certified += c.certified ? 1 : 0;
-  j["certified_candidates"] = certified;
+  counts_json(s, j);
   // No wall time: the block is part of every design.json, whose bytes a design repeats
   // (report.md gives the selection time).
   return j;
