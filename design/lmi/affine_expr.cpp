@@ -1,5 +1,8 @@
 #include "design/lmi/affine_expr.hpp"
 
+#include <algorithm>
+#include <iterator>
+#include <numeric>
 #include <stdexcept>
 
 namespace rotorforge::lmi {
@@ -32,11 +35,22 @@ Eigen::MatrixXd MatrixVar::basis(int k) const {
   return m;
 }
 
-AffineExpr::AffineExpr(const Eigen::MatrixXd& constant) : constant_(constant) {}
+AffineExpr::AffineExpr(int rows, int cols, std::vector<int> unknowns)
+    : rows_(rows),
+      cols_(cols),
+      unknowns_(std::move(unknowns)),
+      blocks_(Eigen::MatrixXd::Zero(rows, cols * (static_cast<int>(unknowns_.size()) + 1))) {}
 
-AffineExpr::AffineExpr(const MatrixVar& var)
-    : constant_(Eigen::MatrixXd::Zero(var.rows(), var.cols())) {
-  for (int k = 0; k < var.scalar_count(); ++k) terms_.emplace(var.first() + k, var.basis(k));
+AffineExpr::AffineExpr(const Eigen::MatrixXd& constant)
+    : rows_(static_cast<int>(constant.rows())),
+      cols_(static_cast<int>(constant.cols())),
+      blocks_(constant) {}
+
+AffineExpr::AffineExpr(const MatrixVar& var) : rows_(var.rows()), cols_(var.cols()) {
+  unknowns_.resize(static_cast<std::size_t>(var.scalar_count()));
+  std::iota(unknowns_.begin(), unknowns_.end(), var.first());
+  blocks_ = Eigen::MatrixXd::Zero(rows_, cols_ * (var.scalar_count() + 1));
+  for (int k = 0; k < var.scalar_count(); ++k) coefficient_block(k) = var.basis(k);
 }
 
 AffineExpr AffineExpr::zeros(int rows, int cols) {
@@ -46,18 +60,20 @@ AffineExpr AffineExpr::zeros(int rows, int cols) {
 AffineExpr AffineExpr::identity(int n) { return AffineExpr(Eigen::MatrixXd::Identity(n, n)); }
 
 Eigen::MatrixXd AffineExpr::value(const Eigen::VectorXd& x) const {
-  Eigen::MatrixXd v = constant_;
-  for (const auto& [j, m] : terms_) {
-    if (j >= x.size()) throw std::out_of_range("lmi: value() needs every unknown of the problem");
-    v += x(j) * m;
+  Eigen::MatrixXd v = constant();
+  for (int t = 0; t < term_count(); ++t) {
+    if (unknown(t) >= x.size())
+      throw std::out_of_range("lmi: value() needs every unknown of the problem");
+    v += x(unknown(t)) * coefficient(t);
   }
   return v;
 }
 
 AffineExpr AffineExpr::transpose() const {
-  Terms t;
-  for (const auto& [j, m] : terms_) t.emplace(j, m.transpose());
-  return AffineExpr(constant_.transpose(), std::move(t));
+  AffineExpr out(cols_, rows_, unknowns_);
+  out.constant_block() = constant().transpose();
+  for (int t = 0; t < term_count(); ++t) out.coefficient_block(t) = coefficient(t).transpose();
+  return out;
 }
 
 void AffineExpr::require_same_shape(const AffineExpr& other, const char* op) const {
@@ -68,22 +84,34 @@ void AffineExpr::require_same_shape(const AffineExpr& other, const char* op) con
 
 AffineExpr& AffineExpr::operator+=(const AffineExpr& other) {
   require_same_shape(other, "sum");
-  constant_ += other.constant_;
-  for (const auto& [j, m] : other.terms_) {
-    auto it = terms_.find(j);
-    if (it == terms_.end())
-      terms_.emplace(j, m);
-    else
-      it->second += m;
+  if (unknowns_ == other.unknowns_) {  // e.g. He(Q) = Q + Q^T: no merging needed
+    blocks_ += other.blocks_;
+    return *this;
   }
+  std::vector<int> merged;
+  merged.reserve(unknowns_.size() + other.unknowns_.size());
+  std::set_union(unknowns_.begin(), unknowns_.end(), other.unknowns_.begin(),
+                 other.unknowns_.end(), std::back_inserter(merged));
+  AffineExpr sum(rows_, cols_, std::move(merged));
+  sum.constant_block() = constant() + other.constant();
+  // Both term lists are ascending and subsets of the merged one: one pass places them.
+  auto place = [&sum](const AffineExpr& e) {
+    std::size_t to = 0;
+    for (int t = 0; t < e.term_count(); ++t) {
+      while (sum.unknowns_[to] != e.unknown(t)) ++to;
+      sum.coefficient_block(static_cast<int>(to)) += e.coefficient(t);
+    }
+  };
+  place(*this);
+  place(other);
+  *this = std::move(sum);
   return *this;
 }
 
 AffineExpr& AffineExpr::operator-=(const AffineExpr& other) { return *this += -other; }
 
 AffineExpr& AffineExpr::operator*=(double s) {
-  constant_ *= s;
-  for (auto& [j, m] : terms_) m *= s;
+  blocks_ *= s;
   return *this;
 }
 
@@ -97,18 +125,20 @@ AffineExpr operator*(const Eigen::MatrixXd& left, const AffineExpr& e) {
   if (left.cols() != e.rows())
     throw std::invalid_argument("lmi: product of " + shape(int(left.rows()), int(left.cols())) +
                                 " and " + shape(e.rows(), e.cols()));
-  AffineExpr::Terms t;
-  for (const auto& [j, m] : e.terms_) t.emplace(j, left * m);
-  return AffineExpr(left * e.constant_, std::move(t));
+  AffineExpr out(static_cast<int>(left.rows()), e.cols(), e.unknowns_);
+  out.blocks_.noalias() = left * e.blocks_;  // every M_j at once
+  return out;
 }
 
 AffineExpr operator*(const AffineExpr& e, const Eigen::MatrixXd& right) {
   if (e.cols() != right.rows())
     throw std::invalid_argument("lmi: product of " + shape(e.rows(), e.cols()) + " and " +
                                 shape(int(right.rows()), int(right.cols())));
-  AffineExpr::Terms t;
-  for (const auto& [j, m] : e.terms_) t.emplace(j, m * right);
-  return AffineExpr(e.constant_ * right, std::move(t));
+  AffineExpr out(e.rows(), static_cast<int>(right.cols()), e.unknowns_);
+  out.constant_block().noalias() = e.constant() * right;
+  for (int t = 0; t < e.term_count(); ++t)
+    out.coefficient_block(t).noalias() = e.coefficient(t) * right;
+  return out;
 }
 
 AffineExpr He(const AffineExpr& m) {
@@ -120,9 +150,11 @@ AffineExpr scaled(const AffineExpr& scalar, const Eigen::MatrixXd& m) {
   if (scalar.rows() != 1 || scalar.cols() != 1)
     throw std::invalid_argument("lmi: scaled() needs a 1x1 expression, got " +
                                 shape(scalar.rows(), scalar.cols()));
-  AffineExpr::Terms t;
-  for (const auto& [j, c] : scalar.terms_) t.emplace(j, c(0, 0) * m);
-  return AffineExpr(scalar.constant_(0, 0) * m, std::move(t));
+  AffineExpr out(static_cast<int>(m.rows()), static_cast<int>(m.cols()), scalar.unknowns_);
+  out.constant_block() = scalar.constant()(0, 0) * m;
+  for (int t = 0; t < scalar.term_count(); ++t)
+    out.coefficient_block(t) = scalar.coefficient(t)(0, 0) * m;
+  return out;
 }
 
 AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows) {
@@ -138,29 +170,38 @@ AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows) {
   for (int h : heights) total_rows += h;
   for (int w : widths) total_cols += w;
 
-  Eigen::MatrixXd constant = Eigen::MatrixXd::Zero(total_rows, total_cols);
-  AffineExpr::Terms terms;
-  int r0 = 0;
+  std::vector<int> unknowns;
   for (std::size_t bi = 0; bi < rows.size(); ++bi) {
-    int c0 = 0;
     for (std::size_t bj = 0; bj < ncols; ++bj) {
       const AffineExpr& e = rows[bi][bj];
       if (e.rows() != heights[bi] || e.cols() != widths[bj])
         throw std::invalid_argument("lmi: block (" + std::to_string(bi) + ", " +
                                     std::to_string(bj) + ") is " + shape(e.rows(), e.cols()) +
                                     ", expected " + shape(heights[bi], widths[bj]));
-      constant.block(r0, c0, e.rows(), e.cols()) = e.constant_;
-      for (const auto& [j, m] : e.terms_) {
-        auto it = terms.find(j);
-        if (it == terms.end())
-          it = terms.emplace(j, Eigen::MatrixXd::Zero(total_rows, total_cols)).first;
-        it->second.block(r0, c0, e.rows(), e.cols()) = m;
+      std::vector<int> merged;
+      std::set_union(unknowns.begin(), unknowns.end(), e.unknowns_.begin(), e.unknowns_.end(),
+                     std::back_inserter(merged));
+      unknowns = std::move(merged);
+    }
+  }
+  AffineExpr out(total_rows, total_cols, unknowns);
+  int r0 = 0;
+  for (std::size_t bi = 0; bi < rows.size(); ++bi) {
+    int c0 = 0;
+    for (std::size_t bj = 0; bj < ncols; ++bj) {
+      const AffineExpr& e = rows[bi][bj];
+      out.constant_block().block(r0, c0, e.rows(), e.cols()) = e.constant();
+      std::size_t to = 0;
+      for (int t = 0; t < e.term_count(); ++t) {
+        while (out.unknowns_[to] != e.unknown(t)) ++to;
+        out.coefficient_block(static_cast<int>(to)).block(r0, c0, e.rows(), e.cols()) =
+            e.coefficient(t);
       }
       c0 += widths[bj];
     }
     r0 += heights[bi];
   }
-  return AffineExpr(std::move(constant), std::move(terms));
+  return out;
 }
 
 AffineExpr symmetric_block(const AffineExpr& a, const AffineExpr& b, const AffineExpr& d) {

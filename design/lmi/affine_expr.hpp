@@ -8,7 +8,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -44,8 +43,6 @@ class MatrixVar {
 
 class AffineExpr {
  public:
-  using Terms = std::map<int, Eigen::MatrixXd>;  // unknown index -> its coefficient M_j
-
   // A constant matrix (explicit: an implicit one would make every Eigen product in reach
   // ambiguous).
   explicit AffineExpr(const Eigen::MatrixXd& constant);
@@ -54,11 +51,14 @@ class AffineExpr {
   static AffineExpr zeros(int rows, int cols);
   static AffineExpr identity(int n);
 
-  int rows() const { return static_cast<int>(constant_.rows()); }
-  int cols() const { return static_cast<int>(constant_.cols()); }
-  const Eigen::MatrixXd& constant() const { return constant_; }
-  const Terms& terms() const { return terms_; }
-  bool is_constant() const { return terms_.empty(); }
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  auto constant() const { return blocks_.leftCols(cols_); }
+  // The unknowns the expression depends on, ascending; term t is x_unknown(t) coefficient(t).
+  int term_count() const { return static_cast<int>(unknowns_.size()); }
+  int unknown(int t) const { return unknowns_[static_cast<std::size_t>(t)]; }
+  auto coefficient(int t) const { return blocks_.middleCols((t + 1) * cols_, cols_); }
+  bool is_constant() const { return unknowns_.empty(); }
 
   // The expression's value at the unknowns x (x covers the whole Problem).
   Eigen::MatrixXd value(const Eigen::VectorXd& x) const;
@@ -72,11 +72,18 @@ class AffineExpr {
   friend AffineExpr operator*(const AffineExpr& e, const Eigen::MatrixXd& right);
 
  private:
-  AffineExpr(Eigen::MatrixXd constant, Terms terms)
-      : constant_(std::move(constant)), terms_(std::move(terms)) {}
+  AffineExpr(int rows, int cols, std::vector<int> unknowns);
   void require_same_shape(const AffineExpr& other, const char* op) const;
-  Eigen::MatrixXd constant_;
-  Terms terms_;
+  auto constant_block() { return blocks_.leftCols(cols_); }
+  auto coefficient_block(int t) { return blocks_.middleCols((t + 1) * cols_, cols_); }
+  // [M_0 | M_1 | ... | M_m] side by side, rows x cols (m + 1): one allocation per
+  // expression, and a product with a constant on the left is one matrix product. The
+  // observer LMIs build a few dozen expressions per design, so this is most of the cost of
+  // writing an LMI problem down.
+  int rows_ = 0;
+  int cols_ = 0;
+  std::vector<int> unknowns_;
+  Eigen::MatrixXd blocks_;
   friend AffineExpr scaled(const AffineExpr& scalar, const Eigen::MatrixXd& m);
   friend AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows);
 };

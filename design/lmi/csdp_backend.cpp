@@ -77,6 +77,8 @@ void CsdpProblem::build(const StandardForm& sf) {
   for (int i = 1; i <= k_; ++i) a_[i] = sf.cost(i - 1);
 
   constraints_ = c_alloc<constraintmatrix>(static_cast<std::size_t>(k_) + 1);
+  std::vector<int> ii, jj;  // one block's upper-triangle entries, reused for every block
+  std::vector<double> vv;
   for (int i = 1; i <= k_; ++i) {
     constraints_[i].blocks = nullptr;
     // Prepend from the last block so that each list runs in increasing block order.
@@ -84,8 +86,9 @@ void CsdpProblem::build(const StandardForm& sf) {
       const LmiBlock& blk = sf.blocks[static_cast<std::size_t>(b - 1)];
       const int s = blk.size;
       const auto col = blk.coefficients.col(i - 1);
-      std::vector<int> ii, jj;
-      std::vector<double> vv;
+      ii.clear();
+      jj.clear();
+      vv.clear();
       for (int c = 1; c <= s; ++c) {
         for (int r = 1; r <= c; ++r) {  // CSDP takes the upper triangle only
           const double v = 0.5 * (col((c - 1) * s + (r - 1)) + col((r - 1) * s + (c - 1)));

@@ -20,7 +20,7 @@ void require_symmetric(const AffineExpr& e, const std::string& name) {
     return (m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale;
   };
   bool bad = asymmetric(e.constant());
-  for (const auto& [j, m] : e.terms()) bad = bad || asymmetric(m);
+  for (int t = 0; t < e.term_count(); ++t) bad = bad || asymmetric(e.coefficient(t));
   if (bad) throw std::invalid_argument("lmi: constraint '" + name + "' is not symmetric");
 }
 

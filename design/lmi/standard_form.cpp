@@ -1,6 +1,7 @@
 #include "design/lmi/standard_form.hpp"
 
-#include <Eigen/SVD>
+#include <Eigen/QR>
+#include <vector>
 
 namespace rotorforge::lmi {
 
@@ -14,8 +15,9 @@ constexpr double kEqualityTolerance = 1e-9;
 
 double max_abs(const Eigen::MatrixXd& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
 
-Eigen::VectorXd vec(const Eigen::MatrixXd& m) {
-  return Eigen::Map<const Eigen::VectorXd>(m.data(), m.size());
+template <class Derived>
+Eigen::VectorXd vec(const Eigen::MatrixBase<Derived>& m) {
+  return m.reshaped();  // column-major
 }
 
 // The equalities stacked as G x = h, one row per entry of each equality.
@@ -29,12 +31,56 @@ void stack_equalities(const Problem& p, Eigen::MatrixXd& g, Eigen::VectorXd& h) 
     for (int j = 0; j < e.lhs.cols(); ++j) {
       for (int i = 0; i < e.lhs.rows(); ++i, ++r) {
         h(r) = -e.lhs.constant()(i, j);
-        for (const auto& [x, m] : e.lhs.terms()) g(r, x) = m(i, j);
+        for (int t = 0; t < e.lhs.term_count(); ++t)
+          g(r, e.lhs.unknown(t)) = e.lhs.coefficient(t)(i, j);
       }
     }
   }
 }
 
+// A column-pivoted QR whose rank is decided by an absolute tolerance, so that the second
+// stage below, which works on what the first left over, judges round-off by the scale of the
+// whole system rather than by its own (possibly round-off sized) entries.
+Eigen::ColPivHouseholderQR<Eigen::MatrixXd> pivoted_qr(const Eigen::MatrixXd& m, double tol) {
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+  qr.setThreshold(qr.maxPivot() > tol ? tol / qr.maxPivot() : 1.0);
+  return qr;
+}
+
+struct Elimination {
+  Eigen::VectorXd x0;
+  Eigen::MatrixXd N;
+};
+
+// x = x0 + N z solves g x = h for every z, with N = Pi [-R11^-1 R12; I]: each reduced
+// unknown is one free unknown plus the pivot unknowns it determines (not the orthonormal but
+// dense basis an SVD gives, which would spread every reduced unknown over every block).
+Elimination pivoted_null_space(const Eigen::MatrixXd& g, const Eigen::VectorXd& h, double tol) {
+  const int k = static_cast<int>(g.cols());
+  if (g.rows() == 0 || k == 0) return {Eigen::VectorXd::Zero(k), Eigen::MatrixXd::Identity(k, k)};
+  const auto qr = pivoted_qr(g, tol);
+  const int rank = static_cast<int>(qr.rank());
+  const auto r11 = qr.matrixR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>();
+  Eigen::MatrixXd n(k, k - rank);
+  n.topRows(rank) = -r11.solve(qr.matrixR().topRightCorner(rank, k - rank));
+  n.bottomRows(k - rank).setIdentity();
+  return {qr.solve(h), qr.colsPermutation() * n};
+}
+
+void finish_elimination(const Eigen::MatrixXd& g, const Eigen::VectorXd& h, StandardForm& sf) {
+  // Householder round-off (1e-17 where an entry is structurally 0) would otherwise mix
+  // unknowns that the equalities do not couple.
+  const double zero = kRelativeZero * (1.0 + max_abs(sf.N));
+  sf.N = (sf.N.array().abs() <= zero).select(0.0, sf.N);
+  sf.equality_residual = (g * sf.x0 - h).norm() / (1.0 + h.norm());
+  sf.equalities_consistent = sf.equality_residual <= kEqualityTolerance;
+}
+
+// The equalities are eliminated in two stages: first through the unknowns that appear in no
+// LMI block and not in the cost (Theorem 4.1's F, which only E^T P = F C involves), then, for
+// what those cannot absorb, through the others. Each such pivot costs the LMI blocks
+// nothing, so P, Y and the objective's unknowns stay themselves in the reduced problem and
+// the blocks as sparse as they were written; CSDP's iterations cost less on sparse blocks.
 void eliminate_equalities(const Problem& p, StandardForm& sf) {
   const int k = p.scalar_count();
   Eigen::MatrixXd g;
@@ -45,13 +91,58 @@ void eliminate_equalities(const Problem& p, StandardForm& sf) {
     sf.N = Eigen::MatrixXd::Identity(k, k);
     return;
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(g, Eigen::ComputeThinU | Eigen::ComputeFullV);
-  svd.setThreshold(1e-10);
-  const int rank = static_cast<int>(svd.rank());
-  sf.x0 = svd.solve(h);
-  sf.N = svd.matrixV().rightCols(k - rank);
-  sf.equality_residual = (g * sf.x0 - h).norm() / (1.0 + h.norm());
-  sf.equalities_consistent = sf.equality_residual <= kEqualityTolerance;
+  std::vector<char> in_lmi(static_cast<std::size_t>(k), 0);
+  const auto mark = [&in_lmi](const AffineExpr& e) {
+    for (int t = 0; t < e.term_count(); ++t) in_lmi[static_cast<std::size_t>(e.unknown(t))] = 1;
+  };
+  for (const auto& c : p.constraints()) mark(c.lhs);
+  mark(p.cost());
+  std::vector<int> only_eq, others;
+  for (int j = 0; j < k; ++j) (in_lmi[static_cast<std::size_t>(j)] ? others : only_eq).push_back(j);
+  const int ne = static_cast<int>(only_eq.size()), no = static_cast<int>(others.size());
+  const double tol = 1e-10 * g.colwise().norm().maxCoeff();
+  if (ne == 0) {
+    const Elimination all = pivoted_null_space(g, h, tol);
+    sf.x0 = all.x0;
+    sf.N = all.N;
+    finish_elimination(g, h, sf);
+    return;
+  }
+
+  // Stage 1: g_e x_e + g_o x_o = h, with Q^T g_e Pi = [R11 R12; 0 0].
+  const auto qr = pivoted_qr(g(Eigen::all, only_eq), tol);
+  const int r1 = static_cast<int>(qr.rank());
+  const Eigen::MatrixXd qt_go = qr.householderQ().transpose() * g(Eigen::all, others);
+  const Eigen::VectorXd qt_h = qr.householderQ().transpose() * h;
+  const auto rows = static_cast<Eigen::Index>(g.rows()) - r1;
+  // Stage 2: what the rows below R11 ask of x_o alone.
+  const Elimination o = pivoted_null_space(qt_go.bottomRows(rows), qt_h.tail(rows), tol);
+
+  // Reduced unknowns z = [free x_e; z_o]; R11 x_e,pivot = h1 - R12 x_e,free - T1 x_o.
+  const int free_e = ne - r1, nz = free_e + static_cast<int>(o.N.cols());
+  const auto r11 = qr.matrixR().topLeftCorner(r1, r1).triangularView<Eigen::Upper>();
+  const Eigen::MatrixXd t1 = qt_go.topRows(r1);
+  Eigen::MatrixXd ne_n = Eigen::MatrixXd::Zero(ne, nz);  // x_e (pivoted order) = ... + n z
+  Eigen::VectorXd ne_x0 = Eigen::VectorXd::Zero(ne);
+  ne_n.topLeftCorner(r1, free_e) = -r11.solve(qr.matrixR().topRightCorner(r1, free_e));
+  ne_n.topRightCorner(r1, o.N.cols()) = -r11.solve(t1 * o.N);
+  ne_n.bottomLeftCorner(free_e, free_e).setIdentity();
+  ne_x0.head(r1) = r11.solve(qt_h.head(r1) - t1 * o.x0);
+  const Eigen::MatrixXd e_n = qr.colsPermutation() * ne_n;
+  const Eigen::VectorXd e_x0 = qr.colsPermutation() * ne_x0;
+
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(k, nz);
+  sf.x0 = Eigen::VectorXd::Zero(k);
+  for (int i = 0; i < ne; ++i) {
+    n.row(only_eq[static_cast<std::size_t>(i)]) = e_n.row(i);
+    sf.x0(only_eq[static_cast<std::size_t>(i)]) = e_x0(i);
+  }
+  for (int i = 0; i < no; ++i) {
+    n.row(others[static_cast<std::size_t>(i)]).tail(o.N.cols()) = o.N.row(i);
+    sf.x0(others[static_cast<std::size_t>(i)]) = o.x0(i);
+  }
+  sf.N = n;
+  finish_elimination(g, h, sf);
 }
 
 LmiBlock reduce_constraint(const Constraint& c, const StandardForm& sf, double margin, int k) {
@@ -60,7 +151,8 @@ LmiBlock reduce_constraint(const Constraint& c, const StandardForm& sf, double m
   b.size = c.lhs.rows();
   const double s = c.sign;
   Eigen::MatrixXd full = Eigen::MatrixXd::Zero(b.size * b.size, k);
-  for (const auto& [x, m] : c.lhs.terms()) full.col(x) = s * vec(m);
+  for (int t = 0; t < c.lhs.term_count(); ++t)
+    full.col(c.lhs.unknown(t)) = s * vec(c.lhs.coefficient(t));
   const Eigen::MatrixXd shift =
       (c.strict ? margin : 0.0) * Eigen::MatrixXd::Identity(b.size, b.size);
   b.constant = vec(s * c.lhs.constant() - shift) + full * sf.x0;
@@ -108,7 +200,9 @@ StandardForm to_standard_form(const Problem& problem, double strict_margin) {
   for (const auto& c : problem.constraints())
     sf.blocks.push_back(reduce_constraint(c, sf, strict_margin, k));
   Eigen::VectorXd cost = Eigen::VectorXd::Zero(k);
-  for (const auto& [x, m] : problem.cost().terms()) cost(x) = m(0, 0);
+  const AffineExpr& objective = problem.cost();
+  for (int t = 0; t < objective.term_count(); ++t)
+    cost(objective.unknown(t)) = objective.coefficient(t)(0, 0);
   sf.cost = sf.N.transpose() * cost;
   drop_unused(sf);
   return sf;

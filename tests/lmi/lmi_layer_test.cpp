@@ -6,6 +6,7 @@
 #include "design/lmi/affine_expr.hpp"
 #include "design/lmi/problem.hpp"
 #include "design/lmi/solve.hpp"
+#include "design/lmi/standard_form.hpp"
 
 namespace rotorforge::lmi {
 namespace {
@@ -142,6 +143,33 @@ TEST(Solve, EqualitiesAreEliminatedAndHold) {
   EXPECT_NEAR(v(0, 1), 1.0, 1e-9);
   EXPECT_NEAR(v(0, 0), 2.0 * v(1, 1), 1e-9);
   EXPECT_NEAR(s.objective, std::sqrt(2.0) + 1.0 / std::sqrt(2.0), 1e-6);
+}
+
+TEST(StandardForm, EqualitiesAreEliminatedThroughTheUnknownsNoLmiContains) {
+  // (51)'s E^T P = F C couples P and F only, and F is in no LMI: eliminating F leaves every
+  // block as sparse as it was written (a dense null-space basis would spread every reduced
+  // unknown over P, Y and F, and every solver iteration would pay for it).
+  Problem p;
+  const MatrixVar P = p.symmetric(2, "P");
+  const MatrixVar Y = p.full(2, 2, "Y");
+  const MatrixVar F = p.full(1, 2, "F");
+  const Eigen::MatrixXd E = Eigen::Vector2d(0.3, 1.0), C = Eigen::Matrix2d::Identity();
+  p.add(AffineExpr(P) >= AffineExpr::identity(2), "normalisation");
+  p.add(E.transpose() * AffineExpr(P) == AffineExpr(F) * C, "equality");
+  p.add(lmi::symmetric_block(AffineExpr::identity(2), AffineExpr(Y), AffineExpr::identity(2)) >=
+            0.0,
+        "y_only");
+  const StandardForm sf = to_standard_form(p, 1e-6);
+  ASSERT_EQ(sf.unknowns(), 3 + 4);  // F is fixed by P
+  const auto entries = [](const LmiBlock& b) { return (b.coefficients.array() != 0.0).count(); };
+  // P11, P22 one entry each, P12 two; each of Y's entries twice: as written. E's 0.3 makes
+  // P12's column of the equality the longest, so a QR pivoting on norms alone would solve for
+  // P12 and spread F over P >= I.
+  EXPECT_EQ(entries(sf.blocks[0]), 4);
+  EXPECT_EQ(entries(sf.blocks[1]), 8);
+  const Eigen::VectorXd x = sf.x0 + sf.N * Eigen::VectorXd::LinSpaced(sf.unknowns(), 1.0, 2.0);
+  const Eigen::MatrixXd pv = AffineExpr(P).value(x), fv = AffineExpr(F).value(x);
+  EXPECT_LT((E.transpose() * pv - fv * C).norm(), 1e-12);
 }
 
 TEST(Solve, StrictConstraintsKeepTheirMargin) {
