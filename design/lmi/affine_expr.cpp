@@ -157,39 +157,40 @@ AffineExpr scaled(const AffineExpr& scalar, const Eigen::MatrixXd& m) {
   return out;
 }
 
-AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows) {
+// block() on pointers, so that symmetric_block() need not copy its operands into rows.
+AffineExpr block_of(const std::vector<std::vector<const AffineExpr*>>& rows) {
   if (rows.empty() || rows.front().empty()) throw std::invalid_argument("lmi: empty block matrix");
   const std::size_t ncols = rows.front().size();
   std::vector<int> heights, widths;
   for (const auto& r : rows) {
     if (r.size() != ncols) throw std::invalid_argument("lmi: ragged block matrix");
-    heights.push_back(r.front().rows());
+    heights.push_back(r.front()->rows());
   }
-  for (const auto& e : rows.front()) widths.push_back(e.cols());
+  for (const AffineExpr* e : rows.front()) widths.push_back(e->cols());
   int total_rows = 0, total_cols = 0;
   for (int h : heights) total_rows += h;
   for (int w : widths) total_cols += w;
 
-  std::vector<int> unknowns;
+  std::vector<int> unknowns, merged;
   for (std::size_t bi = 0; bi < rows.size(); ++bi) {
     for (std::size_t bj = 0; bj < ncols; ++bj) {
-      const AffineExpr& e = rows[bi][bj];
+      const AffineExpr& e = *rows[bi][bj];
       if (e.rows() != heights[bi] || e.cols() != widths[bj])
         throw std::invalid_argument("lmi: block (" + std::to_string(bi) + ", " +
                                     std::to_string(bj) + ") is " + shape(e.rows(), e.cols()) +
                                     ", expected " + shape(heights[bi], widths[bj]));
-      std::vector<int> merged;
+      merged.clear();
       std::set_union(unknowns.begin(), unknowns.end(), e.unknowns_.begin(), e.unknowns_.end(),
                      std::back_inserter(merged));
-      unknowns = std::move(merged);
+      unknowns.swap(merged);
     }
   }
-  AffineExpr out(total_rows, total_cols, unknowns);
+  AffineExpr out(total_rows, total_cols, std::move(unknowns));
   int r0 = 0;
   for (std::size_t bi = 0; bi < rows.size(); ++bi) {
     int c0 = 0;
     for (std::size_t bj = 0; bj < ncols; ++bj) {
-      const AffineExpr& e = rows[bi][bj];
+      const AffineExpr& e = *rows[bi][bj];
       out.constant_block().block(r0, c0, e.rows(), e.cols()) = e.constant();
       std::size_t to = 0;
       for (int t = 0; t < e.term_count(); ++t) {
@@ -204,8 +205,18 @@ AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows) {
   return out;
 }
 
+AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows) {
+  std::vector<std::vector<const AffineExpr*>> pointers;
+  for (const auto& r : rows) {
+    pointers.emplace_back();
+    for (const auto& e : r) pointers.back().push_back(&e);
+  }
+  return block_of(pointers);
+}
+
 AffineExpr symmetric_block(const AffineExpr& a, const AffineExpr& b, const AffineExpr& d) {
-  return block({{a, b}, {b.transpose(), d}});
+  const AffineExpr bt = b.transpose();
+  return block_of({{&a, &b}, {&bt, &d}});
 }
 
 AffineExpr trace(const AffineExpr& m) {

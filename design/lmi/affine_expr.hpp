@@ -85,7 +85,7 @@ class AffineExpr {
   std::vector<int> unknowns_;
   Eigen::MatrixXd blocks_;
   friend AffineExpr scaled(const AffineExpr& scalar, const Eigen::MatrixXd& m);
-  friend AffineExpr block(const std::vector<std::vector<AffineExpr>>& rows);
+  friend AffineExpr block_of(const std::vector<std::vector<const AffineExpr*>>& rows);
 };
 
 AffineExpr operator+(AffineExpr a, const AffineExpr& b);

@@ -26,21 +26,21 @@ void require_symmetric(const AffineExpr& e, const std::string& name) {
 
 }  // namespace
 
-Constraint operator<(const AffineExpr& lhs, double zero) {
+Constraint operator<(AffineExpr lhs, double zero) {
   require_zero(zero);
-  return Constraint{lhs, -1, true, ""};
+  return Constraint{std::move(lhs), -1, true, ""};
 }
-Constraint operator<=(const AffineExpr& lhs, double zero) {
+Constraint operator<=(AffineExpr lhs, double zero) {
   require_zero(zero);
-  return Constraint{lhs, -1, false, ""};
+  return Constraint{std::move(lhs), -1, false, ""};
 }
-Constraint operator>(const AffineExpr& lhs, double zero) {
+Constraint operator>(AffineExpr lhs, double zero) {
   require_zero(zero);
-  return Constraint{lhs, +1, true, ""};
+  return Constraint{std::move(lhs), +1, true, ""};
 }
-Constraint operator>=(const AffineExpr& lhs, double zero) {
+Constraint operator>=(AffineExpr lhs, double zero) {
   require_zero(zero);
-  return Constraint{lhs, +1, false, ""};
+  return Constraint{std::move(lhs), +1, false, ""};
 }
 Constraint operator<(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs - rhs < 0.0; }
 Constraint operator<=(const AffineExpr& lhs, const AffineExpr& rhs) { return lhs - rhs <= 0.0; }

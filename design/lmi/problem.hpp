@@ -30,10 +30,10 @@ struct Equality {
 
 // The right-hand side of a comparison with a number must be 0: an LMI compares with the zero
 // matrix, and a nonzero number has no unambiguous matrix meaning.
-Constraint operator<(const AffineExpr& lhs, double zero);
-Constraint operator<=(const AffineExpr& lhs, double zero);
-Constraint operator>(const AffineExpr& lhs, double zero);
-Constraint operator>=(const AffineExpr& lhs, double zero);
+Constraint operator<(AffineExpr lhs, double zero);
+Constraint operator<=(AffineExpr lhs, double zero);
+Constraint operator>(AffineExpr lhs, double zero);
+Constraint operator>=(AffineExpr lhs, double zero);
 Constraint operator<(const AffineExpr& lhs, const AffineExpr& rhs);
 Constraint operator<=(const AffineExpr& lhs, const AffineExpr& rhs);
 Constraint operator>(const AffineExpr& lhs, const AffineExpr& rhs);
