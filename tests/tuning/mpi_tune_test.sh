@@ -4,44 +4,19 @@
 # times the run), and nothing else into the output folder; `design` under 2 ranks, which
 # tunes the spec's law alone here (tuning.compare_laws: false), writes the same gains.json,
 # history.csv and convergence.png as that one-process `tune`.
-# Usage: mpi_tune_test.sh ROTORFORGE MPIEXEC SOURCE_DIR
+# Usage: mpi_tune_test.sh ROTORFORGE MPIEXEC SOURCE_DIR PRINT_SHORT_SPEC
 set -euo pipefail
-exe=$1 mpiexec=$2 src=$3
+exe=$1 mpiexec=$2 src=$3 print_spec=$4
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mpi=(bash "$src/tests/verify/mpirun.sh" "$mpiexec")
-# The short tuning spec of tests/tuning/short_spec.hpp: two 3 s scenarios, so that one point's
-# 2 runs leave a rank empty at R = 3, and Ipopt's gradient batches split unevenly; a budget of
-# 10 (a global CRS2 stage of 5 evaluations, then BOBYQA) and 2 Ipopt iterations.
+# The short tuning spec of tests/tuning/short_spec.hpp (printed by print_short_spec): 3 s
+# scenarios, of which the two tuned ones make one point's 2 runs leave a rank empty at R = 3,
+# and Ipopt's gradient batches split unevenly; here with a budget of 10 (a global CRS2 stage
+# of 5 evaluations, then BOBYQA), no Monte Carlo draws and the spec's law alone.
 # (design's verification flies every built-in scenario too: its one run is most of the time.)
-cat > "$work/short.yaml" <<'YAML'
-vehicle:
-  preset: paper
-  max_rotor_speed: 0
-plant:
-  actuators: ideal
-simulation:
-  duration: 3.0
-  window: [0.5, 3.0]
-controller:
-  rho: [0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
-scenarios:
-  - name: short-I
-    base: paper-I
-    duration: 3.0
-  - name: short-II
-    base: paper-II
-    duration: 3.0
-tuning:
-  start: spec
-  scenarios: [short-I, short-II]
-  monte_carlo: 0
-  budget: 10
-  global_fraction: 0.5
-  threads: 1
-  ipopt_iterations: 2
-  compare_laws: false
-YAML
+"$print_spec" "monte_carlo: 0" "budget: 10" "global_fraction: 0.5" "compare_laws: false" \
+  >"$work/short.yaml"
 # gains.json without the line of the run's wall time.
 untimed() { grep -v '"wall_time_s":' "$1"; }
 status=0
