@@ -60,6 +60,9 @@ Elimination pivoted_null_space(const Eigen::MatrixXd& g, const Eigen::VectorXd& 
   if (g.rows() == 0 || k == 0) return {Eigen::VectorXd::Zero(k), Eigen::MatrixXd::Identity(k, k)};
   const auto qr = pivoted_qr(g, tol);
   const int rank = static_cast<int>(qr.rank());
+  // (Blocks of a matrix without entries are left alone throughout: Eigen offsets their null
+  // data pointer.)
+  if (rank == k) return {qr.solve(h), Eigen::MatrixXd(k, 0)};
   const auto r11 = qr.matrixR().topLeftCorner(rank, rank).triangularView<Eigen::Upper>();
   Eigen::MatrixXd n(k, k - rank);
   n.topRows(rank) = -r11.solve(qr.matrixR().topRightCorner(rank, k - rank));
@@ -101,7 +104,7 @@ void eliminate_equalities(const Problem& p, StandardForm& sf) {
   for (int j = 0; j < k; ++j) (in_lmi[static_cast<std::size_t>(j)] ? others : only_eq).push_back(j);
   const int ne = static_cast<int>(only_eq.size()), no = static_cast<int>(others.size());
   const double tol = 1e-10 * g.colwise().norm().maxCoeff();
-  if (ne == 0) {
+  if (ne == 0 || no == 0) {  // nothing to prefer
     const Elimination all = pivoted_null_space(g, h, tol);
     sf.x0 = all.x0;
     sf.N = all.N;
@@ -124,9 +127,11 @@ void eliminate_equalities(const Problem& p, StandardForm& sf) {
   const Eigen::MatrixXd t1 = qt_go.topRows(r1);
   Eigen::MatrixXd ne_n = Eigen::MatrixXd::Zero(ne, nz);  // x_e (pivoted order) = ... + n z
   Eigen::VectorXd ne_x0 = Eigen::VectorXd::Zero(ne);
-  ne_n.topLeftCorner(r1, free_e) = -r11.solve(qr.matrixR().topRightCorner(r1, free_e));
-  ne_n.topRightCorner(r1, o.N.cols()) = -r11.solve(t1 * o.N);
-  ne_n.bottomLeftCorner(free_e, free_e).setIdentity();
+  if (free_e > 0) {
+    ne_n.topLeftCorner(r1, free_e) = -r11.solve(qr.matrixR().topRightCorner(r1, free_e));
+    ne_n.bottomLeftCorner(free_e, free_e).setIdentity();
+  }
+  if (o.N.cols() > 0) ne_n.topRightCorner(r1, o.N.cols()) = -r11.solve(t1 * o.N);
   ne_x0.head(r1) = r11.solve(qt_h.head(r1) - t1 * o.x0);
   const Eigen::MatrixXd e_n = qr.colsPermutation() * ne_n;
   const Eigen::VectorXd e_x0 = qr.colsPermutation() * ne_x0;
@@ -138,7 +143,7 @@ void eliminate_equalities(const Problem& p, StandardForm& sf) {
     sf.x0(only_eq[static_cast<std::size_t>(i)]) = e_x0(i);
   }
   for (int i = 0; i < no; ++i) {
-    n.row(others[static_cast<std::size_t>(i)]).tail(o.N.cols()) = o.N.row(i);
+    if (o.N.cols() > 0) n.row(others[static_cast<std::size_t>(i)]).tail(o.N.cols()) = o.N.row(i);
     sf.x0(others[static_cast<std::size_t>(i)]) = o.x0(i);
   }
   sf.N = n;
