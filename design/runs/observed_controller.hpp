@@ -12,19 +12,16 @@
 #include <array>
 #include <cstdint>
 
+#include "design/runs/observer_arrays.hpp"
 #include "design/sim/noise.hpp"
 #include "runtime/controller.hpp"
 #include "runtime/fault_observer.hpp"
 
 namespace rotorforge::runs {
 
-// The designed observer, in the runtime's row-major arrays (2 states, 1 input, 2 outputs,
-// 1 fault).
-struct TakeoffObserverGains {
-  std::array<double, 4> A, C, L;
-  std::array<double, 2> B, E, gamma_f;
-  double sigma = 1.0;
-  FaultLaw law = FaultLaw::kAdaptive;
+// The designed observer (2 states, 1 input, 2 outputs, 1 fault) and what its measurements
+// carry in the noisy scenarios.
+struct TakeoffObserverGains : ObserverArrays<2, 1, 2, 1, FaultLaw::kAdaptive> {
   // What the observer's measurements carry in the noisy scenarios: a standard deviation per
   // output [m, m/s] and the hold time of each sample [s] (the spec's observer block).
   std::array<double, 2> noise_std = {0.0, 0.0};

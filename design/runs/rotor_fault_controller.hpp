@@ -11,20 +11,15 @@
 
 #include <array>
 
+#include "design/runs/observer_arrays.hpp"
 #include "runtime/controller.hpp"
 #include "runtime/fault_observer.hpp"
 #include "runtime/rotor_fault_estimator.hpp"
 
 namespace rotorforge::runs {
 
-// The designed observer in the runtime's row-major arrays (8 states, 4 inputs, 8 outputs,
-// 4 faults).
-struct RotorObserverGains {
-  std::array<double, 64> A, C, L;
-  std::array<double, 32> B, E, gamma_f;
-  double sigma = 1.0;
-  FaultLaw law = FaultLaw::kFast;
-};
+// The designed observer: 8 states, 4 inputs, 8 outputs, 4 faults.
+using RotorObserverGains = ObserverArrays<8, 4, 8, 4, FaultLaw::kFast>;
 
 class RotorFaultController {
  public:
