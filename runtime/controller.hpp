@@ -173,76 +173,14 @@ class Controller {
     }
   }
 
-  Command<T> update(const T (&x_in)[12], const Reference<T>& r_in) noexcept {
-    if (!inputs_finite(x_in, r_in)) return fail_safe(kStatusNonFiniteInput | singular_bit(x_in));
-    // Yaws bounded before the trigonometry (reference_bounds.hpp); no copy when in [-pi, pi].
-    BoundedInputs<T> bounded;
-    const bool copied = bound_inputs(x_in, r_in, bounded);
-    const T (&x)[12] = copied ? bounded.x : x_in;
+  Command<T> update(const T (&x_in)[12], const Reference<T>& r_in) noexcept { return step<false>(x_in, r_in, nullptr); }
 
-    ControllerDiagnostics<T>& d = diagnostics_;
-    std::uint32_t status = copied ? bounded.status : kStatusOk;
-    d.gyro_speed = mixer_.gyro_speed(last_rotor_speed_squared_);
-    // The ramp-in's blended reference while it runs; afterwards (and without a ramp-in) the
-    // given reference itself, not a copy of it (12 words a sample on a microcontroller).
-    const Reference<T>& given = copied ? bounded.reference : r_in;
-    d.ramping = ramp_.active();
-    if (d.ramping) d.reference = ramp_.apply(x, given, model_.gravity);
-    const Reference<T>& r = d.ramping ? d.reference : given;
-
-    d.position = position_.compute(x, r);
-    const T* v = d.position.virtual_control;
-    d.desired = desired_attitude(v[0], v[1], v[2], config_.tilt_from_measured_yaw ? x[kPsi] : r.yaw, config_.max_tilt,
-                                 config_.min_vertical_acceleration);
-    if (d.desired.clamped) status |= kStatusAttitudeClamped;
-
-    FilteredCommand<T> roll, pitch;
-    if (feedforward_) {
-      T v_ref[3];
-      position_.feedforward(r, v_ref);
-      const DesiredAttitude<T> ref = desired_attitude(v_ref[0], v_ref[1], v_ref[2], d.desired.yaw,
-                                                      config_.max_tilt, config_.min_vertical_acceleration);
-      roll = sum(roll_reference_filter_.update(ref.roll), roll_filter_.update(d.desired.roll - ref.roll));
-      pitch = sum(pitch_reference_filter_.update(ref.pitch), pitch_filter_.update(d.desired.pitch - ref.pitch));
-    } else {
-      roll = roll_filter_.update(d.desired.roll);
-      pitch = pitch_filter_.update(d.desired.pitch);
-    }
-    const FilteredCommand<T> yaw = yaw_governor_.update(r.yaw, r.yaw_rate, r.yaw_acceleration, x[kPsi], x[kDPsi]);
-    d.target = AttitudeTarget<T>{{config_.desired_angle_raw ? d.desired.roll : roll.value,
-                                  config_.desired_angle_raw ? d.desired.pitch : pitch.value, yaw.value},
-                                 {roll.rate, pitch.rate, yaw.rate},
-                                 {roll.acceleration, pitch.acceleration, yaw.acceleration}};
-
-    T torque[3];
-    d.attitude = config_.law == AttitudeLaw::kSlidingMode
-                     ? smc_.compute(x, d.gyro_speed, d.target, torque)
-                     : backstepping_.compute(x, d.gyro_speed, d.target, torque);
-    if (config_.control_filter) control_filter_.update(torque);
-
-    Command<T> cmd{{torque[0] - fault_estimate_[0], torque[1] - fault_estimate_[1], torque[2] - fault_estimate_[2],
-                    d.desired.thrust - fault_estimate_[3]},
-                   {T(0), T(0), T(0), T(0)},
-                   status};
-    d.allocation = mixer_.allocate(cmd.u, d.requested_rotor_speed_squared, cmd.rotor_speed_squared);
-    d.rotor_saturated = d.allocation.outside;
-    if (d.allocation.outside) cmd.status |= kStatusRotorSaturated;
-    if (d.allocation.yaw_reduced) cmd.status |= kStatusYawReduced;
-    if (d.allocation.thrust_adjusted) cmd.status |= kStatusThrustAdjusted;
-    if (d.allocation.roll_pitch_reduced) cmd.status |= kStatusRollPitchReduced;
-    cmd.status |= singular_bit(x);
-    // Large finite inputs can still overflow on the way, or give a finite but absurd command;
-    // neither reaches the rotors, and neither is reported as a non-finite input.
-    if (!command_plausible(cmd, d.requested_rotor_speed_squared))
-      return fail_safe(kStatusCommandRejected | (status & kStatusYawBounded) | singular_bit(x));
-
-    // Anti-windup: the integral moves only when the position loop's request was delivered.
-    const bool delivered = !d.desired.clamped && !d.allocation.thrust_adjusted &&
-                           !d.allocation.roll_pitch_reduced;
-    position_.integrate(d.position, config_.sample_period, delivered);
-
-    for (int i = 0; i < 4; ++i) last_rotor_speed_squared_[i] = cmd.rotor_speed_squared[i];
-    return cmd;
+  // The same step for controllers that fly one reference side by side (a batch of Monte Carlo
+  // draws): `shared` holds the heading the last of them inverted (41) with (desired_attitude.hpp),
+  // and the trigonometry is skipped when this one's yaw is the same. The command is update()'s,
+  // bit for bit.
+  Command<T> update(const T (&x_in)[12], const Reference<T>& r_in, HeadingMemo<T>& shared) noexcept {
+    return step<true>(x_in, r_in, &shared);
   }
 
   // The same step from an estimator's state: x_b is x of eq. (8) with the gyro's body rates
@@ -286,6 +224,84 @@ class Controller {
   const PositionBackstepping<T>& position_loop() const noexcept { return position_; }
 
  private:
+  // Both update()s, the one with a shared memo (kShared) and the plain one. A template
+  // rather than a run-time choice: each has one call site of heading(), so that the compiler
+  // fuses its cos and sin into one sincos call, and the plain one (the firmware's) carries no
+  // memo at all.
+  template <bool kShared>
+  Command<T> step(const T (&x_in)[12], const Reference<T>& r_in, HeadingMemo<T>* shared) noexcept {
+    if (!inputs_finite(x_in, r_in)) return fail_safe(kStatusNonFiniteInput | singular_bit(x_in));
+    // Yaws bounded before the trigonometry (reference_bounds.hpp); no copy when in [-pi, pi].
+    BoundedInputs<T> bounded;
+    const bool copied = bound_inputs(x_in, r_in, bounded);
+    const T (&x)[12] = copied ? bounded.x : x_in;
+
+    ControllerDiagnostics<T>& d = diagnostics_;
+    std::uint32_t status = copied ? bounded.status : kStatusOk;
+    d.gyro_speed = mixer_.gyro_speed(last_rotor_speed_squared_);
+    // The ramp-in's blended reference while it runs; afterwards (and without a ramp-in) the
+    // given reference itself, not a copy of it (12 words a sample on a microcontroller).
+    const Reference<T>& given = copied ? bounded.reference : r_in;
+    d.ramping = ramp_.active();
+    if (d.ramping) d.reference = ramp_.apply(x, given, model_.gravity);
+    const Reference<T>& r = d.ramping ? d.reference : given;
+
+    d.position = position_.compute(x, r);
+    const T* v = d.position.virtual_control;
+    const T tilt_yaw = config_.tilt_from_measured_yaw ? x[kPsi] : r.yaw;
+    const Heading<T> h = kShared ? shared->of(tilt_yaw) : heading(tilt_yaw);
+    d.desired = desired_attitude(v[0], v[1], v[2], h, config_.max_tilt, config_.min_vertical_acceleration);
+    if (d.desired.clamped) status |= kStatusAttitudeClamped;
+
+    FilteredCommand<T> roll, pitch;
+    if (feedforward_) {
+      T v_ref[3];
+      position_.feedforward(r, v_ref);
+      const DesiredAttitude<T> ref =
+          desired_attitude(v_ref[0], v_ref[1], v_ref[2], h, config_.max_tilt, config_.min_vertical_acceleration);
+      roll = sum(roll_reference_filter_.update(ref.roll), roll_filter_.update(d.desired.roll - ref.roll));
+      pitch = sum(pitch_reference_filter_.update(ref.pitch), pitch_filter_.update(d.desired.pitch - ref.pitch));
+    } else {
+      roll = roll_filter_.update(d.desired.roll);
+      pitch = pitch_filter_.update(d.desired.pitch);
+    }
+    const FilteredCommand<T> yaw = yaw_governor_.update(r.yaw, r.yaw_rate, r.yaw_acceleration, x[kPsi], x[kDPsi]);
+    d.target = AttitudeTarget<T>{{config_.desired_angle_raw ? d.desired.roll : roll.value,
+                                  config_.desired_angle_raw ? d.desired.pitch : pitch.value, yaw.value},
+                                 {roll.rate, pitch.rate, yaw.rate},
+                                 {roll.acceleration, pitch.acceleration, yaw.acceleration}};
+
+    T torque[3];
+    d.attitude = config_.law == AttitudeLaw::kSlidingMode
+                     ? smc_.compute(x, d.gyro_speed, d.target, torque)
+                     : backstepping_.compute(x, d.gyro_speed, d.target, torque);
+    if (config_.control_filter) control_filter_.update(torque);
+
+    Command<T> cmd{{torque[0] - fault_estimate_[0], torque[1] - fault_estimate_[1], torque[2] - fault_estimate_[2],
+                    d.desired.thrust - fault_estimate_[3]},
+                   {T(0), T(0), T(0), T(0)},
+                   status};
+    d.allocation = mixer_.allocate(cmd.u, d.requested_rotor_speed_squared, cmd.rotor_speed_squared);
+    d.rotor_saturated = d.allocation.outside;
+    if (d.allocation.outside) cmd.status |= kStatusRotorSaturated;
+    if (d.allocation.yaw_reduced) cmd.status |= kStatusYawReduced;
+    if (d.allocation.thrust_adjusted) cmd.status |= kStatusThrustAdjusted;
+    if (d.allocation.roll_pitch_reduced) cmd.status |= kStatusRollPitchReduced;
+    cmd.status |= singular_bit(x);
+    // Large finite inputs can still overflow on the way, or give a finite but absurd command;
+    // neither reaches the rotors, and neither is reported as a non-finite input.
+    if (!command_plausible(cmd, d.requested_rotor_speed_squared))
+      return fail_safe(kStatusCommandRejected | (status & kStatusYawBounded) | singular_bit(x));
+
+    // Anti-windup: the integral moves only when the position loop's request was delivered.
+    const bool delivered = !d.desired.clamped && !d.allocation.thrust_adjusted &&
+                           !d.allocation.roll_pitch_reduced;
+    position_.integrate(d.position, config_.sample_period, delivered);
+
+    for (int i = 0; i < 4; ++i) last_rotor_speed_squared_[i] = cmd.rotor_speed_squared[i];
+    return cmd;
+  }
+
   static FilteredCommand<T> sum(const FilteredCommand<T>& a, const FilteredCommand<T>& b) noexcept {
     return FilteredCommand<T>{a.value + b.value, a.rate + b.rate, a.acceleration + b.acceleration};
   }

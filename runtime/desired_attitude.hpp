@@ -48,17 +48,49 @@ inline void virtual_controls(T roll, T pitch, T yaw, T thrust, T (&v)[3]) noexce
   v[2] = (cf * ct) * thrust;
 }
 
+// The yaw (41) is inverted with, and its cosine and sine. A control step inverts (41) with
+// one yaw twice under the feedforward split (controller.hpp, step 3), and controllers that fly
+// one reference side by side (a batch of Monte Carlo draws) invert it with the same reference
+// yaw: the pair is computed once and passed on (HeadingMemo).
+template <class T>
+struct Heading {
+  T yaw;
+  T cos;
+  T sin;
+};
+
+template <class T>
+inline Heading<T> heading(T yaw) noexcept {
+  // Side by side so that the compiler can fuse the pair into one sincos call.
+  return Heading<T>{yaw, std::cos(yaw), std::sin(yaw)};
+}
+
+// The last heading() computed, for controllers that share it (Controller::update); empty
+// when value-initialised (HeadingMemo<T> m{}). It answers only for a yaw of the same bits
+// (+0 and -0 have sines of different signs).
+template <class T>
+struct HeadingMemo {
+  Heading<T> heading;
+  bool valid;
+
+  Heading<T> of(T yaw) noexcept {
+    if (valid && heading.yaw == yaw && std::signbit(heading.yaw) == std::signbit(yaw)) return heading;
+    heading = rotorforge::heading(yaw);
+    valid = true;
+    return heading;
+  }
+};
+
 // The exact inverse of (41), ERRATA item 11, with the guards described above.
 template <class T>
-inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, T yaw, T max_tilt,
+inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, const Heading<T>& h, T max_tilt,
                                            T min_vertical_acceleration) noexcept {
-  DesiredAttitude<T> d{T(0), T(0), yaw, T(0), false};
+  DesiredAttitude<T> d{T(0), T(0), h.yaw, T(0), false};
   if (!(v6 >= min_vertical_acceleration)) {
     v6 = min_vertical_acceleration;
     d.clamped = true;
   }
-  // Ahead of the branch below so that the compiler can fuse the pair into one sincos call.
-  const T cp = std::cos(yaw), sp = std::sin(yaw);
+  const T cp = h.cos, sp = h.sin;
   // |v|: directly when the sum of squares is a normal number (every flight), else scaled by
   // the largest entry so that large finite entries do not overflow (nor tiny ones vanish).
   // Plain comparisons, not std::fmax: newlib's fmaxf classifies both arguments first, 60
@@ -80,6 +112,13 @@ inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, T yaw, T max_tilt,
   d.roll = detail::clip(std::asin(sin_roll), max_tilt, d.clamped);
   d.pitch = detail::clip(std::atan2(v2 * cp + v4 * sp, v6), max_tilt, d.clamped);
   return d;
+}
+
+// The same with the yaw alone.
+template <class T>
+inline DesiredAttitude<T> desired_attitude(T v2, T v4, T v6, T yaw, T max_tilt,
+                                           T min_vertical_acceleration) noexcept {
+  return desired_attitude(v2, v4, v6, heading(yaw), max_tilt, min_vertical_acceleration);
 }
 
 // Eq. (42) exactly as printed, with a = cos psi_r, b = sin psi_r, c = (v2 + v4)/v6,

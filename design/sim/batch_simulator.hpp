@@ -62,11 +62,15 @@ std::vector<Metrics> simulate_batch(const std::vector<BatchRun<Ctrl>>& runs, con
              same_reference(lanes[l]->reference_spec(), lanes[0]->reference_spec());
   const long per_control = lanes[0]->control_steps();
   Reference<double> ref{};
+  // Laws that invert (41) with the reference yaw (the paper's Remark 3.1) do so with the same
+  // yaw in every lane of one mission: its cosine and sine are computed by the first lane and
+  // read by the others (Controller::update; with the measured yaw each lane has its own).
+  HeadingMemo<double> heading{};
   for (long k = 0; left > 0; ++k) {
     const bool share = shared && k % per_control == 0;
     if (share) ref = evaluate(lanes[0]->reference_spec(), static_cast<double>(k) * h);
     for (int l = 0; l < n; ++l)
-      if (flying[l]) lanes[l]->control(k, share ? &ref : nullptr);
+      if (flying[l]) lanes[l]->control(k, share ? &ref : nullptr, &heading);
     if (k >= steps) break;
     for (int l = 0; l < n; ++l)
       if (flying[l]) in[l] = &lanes[l]->plant_input();

@@ -24,6 +24,7 @@
 #include "design/sim/sensor_noise.hpp"
 #include "design/sim/simulation_options.hpp"
 #include "design/sim/wind.hpp"
+#include "runtime/desired_attitude.hpp"
 
 namespace rotorforge::sim {
 
@@ -73,6 +74,14 @@ struct has_input_fault_estimates : std::false_type {};
 template <class C>
 struct has_input_fault_estimates<C, std::void_t<decltype(std::declval<const C&>().input_fault_estimates())>>
     : std::true_type {};
+// Controllers that can share the heading of their step with other lanes (Controller's
+// update with a HeadingMemo).
+template <class C, class = void>
+struct shares_heading : std::false_type {};
+template <class C>
+struct shares_heading<C, std::void_t<decltype(std::declval<C&>().update(
+                             std::declval<const double (&)[kStateSize]>(), std::declval<const Reference<double>&>(),
+                             std::declval<HeadingMemo<double>&>()))>> : std::true_type {};
 // Controllers that say which yaw their attitude law tracks (the yaw governor's target).
 template <class C, class = void>
 struct has_yaw_target : std::false_type {};
@@ -121,8 +130,10 @@ class FlightLane {
   long control_steps() const noexcept { return per_control_; }
 
   // Step k begins at t = k h: the controller's update when one is due. `shared`, when given,
-  // is evaluate(reference_spec(), k h), computed once for lanes that share the reference.
-  void control(long k, const Reference<double>* shared = nullptr) {
+  // is evaluate(reference_spec(), k h), computed once for lanes that share the reference;
+  // `heading`, when given, the heading memo of lanes that fly side by side (the commands are
+  // the same without it).
+  void control(long k, const Reference<double>* shared = nullptr, HeadingMemo<double>* heading = nullptr) {
     t_ = k * opt_->step;
     f_ = sc_->fault.value(t_);
     if (k % per_control_ != 0) return;
@@ -132,7 +143,7 @@ class FlightLane {
     if (noisy_sensors_) sensors_.corrupt(xa);
     // Read from the returned command, held in cmd_ at the end: reading cmd_ right after the
     // copy into it stalls on the stores (store forwarding), a measurable share of a step.
-    const Command<double> cmd = ctrl_->update(xa, ref_);
+    const Command<double> cmd = update_law(xa, heading);
     // What the law asked of the rotors, B^-1 U, before any limit (the nominal layout); the
     // allocation within limits is not needed here (the rotors' limits are applied below).
     nominal_mixer_.request(cmd.u, requested_);
@@ -236,6 +247,12 @@ class FlightLane {
   }
 
  private:
+  Command<double> update_law(const double (&xa)[kStateSize], HeadingMemo<double>* heading) {
+    if constexpr (detail::shares_heading<Ctrl>::value)
+      if (heading) return ctrl_->update(xa, ref_, *heading);
+    return ctrl_->update(xa, ref_);
+  }
+
   const Scenario* sc_;
   Ctrl* ctrl_;
   const SimulationOptions* opt_;

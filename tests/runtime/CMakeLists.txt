@@ -17,7 +17,8 @@ add_executable(rotorforge_runtime_tests
   motor_outputs_test.cpp
   feedforward_split_test.cpp
   thrust_scaling_test.cpp
-  input_fault_compensation_test.cpp)
+  input_fault_compensation_test.cpp
+  shared_heading_test.cpp)
 target_link_libraries(rotorforge_runtime_tests PRIVATE rotorforge_runtime Eigen3::Eigen GTest::gtest_main)
 target_include_directories(rotorforge_runtime_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(rotorforge_runtime_tests PRIVATE ${ROTORFORGE_WARNINGS})

@@ -26,6 +26,8 @@ template class rotorforge::ControlFilter<Scalar, 3>;
 #endif
 #ifdef ROTORFORGE_RUNTIME_DESIRED_ATTITUDE_HPP
 template struct rotorforge::DesiredAttitude<Scalar>;
+template struct rotorforge::Heading<Scalar>;
+template struct rotorforge::HeadingMemo<Scalar>;
 template void rotorforge::virtual_controls<Scalar>(Scalar, Scalar, Scalar, Scalar,
                                                    Scalar (&)[3]) noexcept;
 template rotorforge::DesiredAttitude<Scalar> rotorforge::desired_attitude<Scalar>(
