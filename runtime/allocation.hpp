@@ -56,6 +56,11 @@ class PrioritisedAllocation {
     lo_ = lo;
     hi_ = hi;
     bounded_ = std::isfinite(hi);
+    // With hi = +infinity on a valid layout (every e_i > 0), (hi - d_i) / e_i in step 2 and
+    // (hi - w_i) / wy_i in step 3 are +infinity or NaN and never bind: only the lower bounds
+    // are computed, the same result at half the divisions. The paper's ideal rotors have no
+    // upper limit, and its sign-switched yaw takes a request below 0 about every other sample.
+    open_above_ = hi == std::numeric_limits<T>::infinity() && eff.valid;
     vertex_count_ = 0;
     if (!eff.valid || !bounded_) return;
     // The twelve half-planes n . (r, p) <= b of the header comment.
@@ -101,8 +106,10 @@ class PrioritisedAllocation {
     for (int i = 0; i < 4; ++i) {
       d[i] = eff_.b_inv[i][0] * r + eff_.b_inv[i][1] * p;
       const T e = eff_.b_inv[i][3];
-      const T low = (lo_ - d[i]) / e, high = (hi_ - d[i]) / e;
+      const T low = (lo_ - d[i]) / e;
       if (low > mu_lo) mu_lo = low;
+      if (open_above_) continue;
+      const T high = (hi_ - d[i]) / e;
       if (high < mu_hi) mu_hi = high;
     }
     // On the polygon's boundary the interval is one point, which rounding may invert.
@@ -118,6 +125,7 @@ class PrioritisedAllocation {
       w[i] = d[i] + mu * eff_.b_inv[i][3];
       wy[i] = eff_.b_inv[i][2] * u[2];
       if (wy[i] > T(0)) {
+        if (open_above_) continue;
         const T room = (hi_ - w[i]) / wy[i];
         if (room < lambda) lambda = room;
       } else if (wy[i] < T(0)) {
@@ -224,6 +232,7 @@ class PrioritisedAllocation {
   RotorEffectiveness<T> eff_{};
   T lo_ = T(0), hi_ = std::numeric_limits<T>::infinity();
   bool bounded_ = false;
+  bool open_above_ = false;  // hi = +infinity on a valid layout (configure)
   T n_[12][2] = {};
   T b_[12] = {};
   T vertex_[kMaxVertices][2] = {};
