@@ -58,8 +58,10 @@ void library_sin_cos(const stdx::simd<double, A>& x, stdx::simd<double, A>& s, s
 }
 }  // namespace trig_detail
 
+// Forced inline: as a call of its own for each of the three angles, the SIMD instantiation
+// reloaded its two dozen constants every time (2.5 % of a batched step's instructions).
 template <class T>
-void sin_cos(const T& x, T& s, T& c) noexcept {
+[[gnu::always_inline]] inline void sin_cos(const T& x, T& s, T& c) noexcept {
   using trig_detail::select;
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kPio2_1 = 1.57079632673412561417e+00;  // first 33 bits of pi/2

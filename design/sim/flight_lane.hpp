@@ -106,6 +106,8 @@ class FlightLane {
         damaged_mixer_(damaged_.params(), std::numeric_limits<double>::infinity()),
         input_faults_(loss_ ? sc.rotor_loss.time : 0.0),
         noise_(sc.noise),
+        faulty_(sc.fault.kind != FaultSpec::Kind::kNone),
+        noisy_(sc.noise.enabled),
         windy_(sc.wind.enabled()),
         noisy_sensors_(sc.sensor_noise.enabled()),
         wind_(sc.wind, plant_.params()),
@@ -135,7 +137,9 @@ class FlightLane {
   // the same without it).
   void control(long k, const Reference<double>* shared = nullptr, HeadingMemo<double>* heading = nullptr) {
     t_ = k * opt_->step;
-    f_ = sc_->fault.value(t_);
+    // Without a fault, noise or wind their samplers are not called at every step: the values
+    // they would give (0) are the ones held.
+    f_ = faulty_ ? sc_->fault.value(t_) : 0.0;
     if (k % per_control_ != 0) return;
     ref_ = shared ? *shared : evaluate(sc_->reference, t_);
     double xa[kStateSize];
@@ -179,7 +183,8 @@ class FlightLane {
   // What acts on the plant over step k (after control(k), for k < steps()): the held
   // command, noise, wind and fault, and what the lagging rotors give.
   const model::PlantInput& plant_input() {
-    noise_.sample(t_, in_.acceleration_disturbance);
+    if (noisy_) noise_.sample(t_, in_.acceleration_disturbance);
+    else if (windy_) for (double& a : in_.acceleration_disturbance) a = 0.0;
     if (windy_) wind_.add_acceleration(t_, in_.acceleration_disturbance);
     in_.thrust_fault = f_;
     if (!lag_.active()) return in_;
@@ -263,7 +268,7 @@ class FlightLane {
   InputFaultAccumulator input_faults_;
   double true_input_fault_[4] = {0, 0, 0, 0};
   BandLimitedNoise noise_;
-  bool windy_, noisy_sensors_;
+  bool faulty_, noisy_, windy_, noisy_sensors_;
   WindField wind_;
   SensorNoise sensors_;
   MetricsAccumulator acc_;

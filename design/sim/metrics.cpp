@@ -8,11 +8,6 @@ namespace rotorforge::sim {
 // remainder returns a unchanged within [-pi, pi]; the test spares the call at every sample.
 double wrap_angle(double a) noexcept { return std::fabs(a) <= M_PI ? a : std::remainder(a, 2.0 * M_PI); }
 
-double position_error(const model::State& x, const Reference<double>& r) noexcept {
-  const double ex = r.position[0] - x[kX], ey = r.position[1] - x[kY], ez = r.position[2] - x[kZ];
-  return std::sqrt(ex * ex + ey * ey + ez * ez);
-}
-
 MetricsAccumulator::MetricsAccumulator(std::array<double, 2> window, std::vector<double> fault_step_times)
     : window_(window), step_times_(std::move(fault_step_times)) {
   step_sizes_.assign(step_times_.size(), 0.0);

@@ -103,7 +103,11 @@ class MetricsAccumulator {
   bool have_fault_ = false;
 };
 
-double position_error(const model::State& x, const Reference<double>& r) noexcept;
+// |p_r - p| [m]. Inline: the divergence check (flight_lane.hpp) asks for it at every step.
+inline double position_error(const model::State& x, const Reference<double>& r) noexcept {
+  const double ex = r.position[0] - x[kX], ey = r.position[1] - x[kY], ez = r.position[2] - x[kZ];
+  return std::sqrt(ex * ex + ey * ey + ez * ez);
+}
 double wrap_angle(double a) noexcept;
 
 }  // namespace rotorforge::sim
