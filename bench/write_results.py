@@ -524,8 +524,13 @@ def main():
         except OSError:
             functions = []
         update = next((n for n, name in functions if "Controller<float>::update(" in name), None)
+        # GCC may inline update() (a one-line call of its step template) into the entry point.
+        where = "update()"
+        if update is None:
+            update = next((n for n, name in functions if name == "control_step"), None)
+            where = "control_step(), the entry point update() is inlined into,"
         if sizes:
-            r.add(f"Code: update() {update} B; everything it reaches (update_only.elf: update(), "
+            r.add(f"Code: {where} {update} B; everything it reaches (update_only.elf: update(), "
                   f"the libm functions it calls and theirs) {sizes.get('.text', 0)} B of code and "
                   f"{sizes.get('.rodata', 0)} B of read-only data. The largest:")
             r.add()
