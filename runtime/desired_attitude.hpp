@@ -66,12 +66,12 @@ inline Heading<T> heading(T yaw) noexcept {
 }
 
 // The last heading() computed, for controllers that share it (Controller::update); empty
-// when value-initialised (HeadingMemo<T> m{}). It answers only for a yaw of the same bits
-// (+0 and -0 have sines of different signs).
+// when made. It answers only for a yaw of the same bits (+0 and -0 have sines of different
+// signs).
 template <class T>
 struct HeadingMemo {
-  Heading<T> heading;
-  bool valid;
+  Heading<T> heading{};
+  bool valid = false;
 
   Heading<T> of(T yaw) noexcept {
     if (valid && heading.yaw == yaw && std::signbit(heading.yaw) == std::signbit(yaw)) return heading;
