@@ -77,9 +77,8 @@ class AffineExpr {
   auto constant_block() { return blocks_.leftCols(cols_); }
   auto coefficient_block(int t) { return blocks_.middleCols((t + 1) * cols_, cols_); }
   // [M_0 | M_1 | ... | M_m] side by side, rows x cols (m + 1): one allocation per
-  // expression, and a product with a constant on the left is one matrix product. The
-  // observer LMIs build a few dozen expressions per design, so this is most of the cost of
-  // writing an LMI problem down.
+  // expression (a matrix per term was most of the cost of writing the observer LMIs down),
+  // and a product with a constant on the left is one matrix product.
   int rows_ = 0;
   int cols_ = 0;
   std::vector<int> unknowns_;
